@@ -1,0 +1,35 @@
+cmake_minimum_required(VERSION 3.22)
+project(sot VERSION 0.1.0 DESCRIPTION "Whole-body robot control framework" LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(SOT_WERROR "Treat compiler warnings as errors" ON)
+option(SOT_BUILD_TESTS "Build the test suite and benchmarks" ON)
+
+list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/framework/cmake)
+include(SotDependencies)
+include(SotPlugin)
+
+# Every shared module lands here; the framework searches it by default.
+set(SOT_PLUGIN_OUTPUT_DIR ${CMAKE_BINARY_DIR}/plugins)
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
+
+add_library(sot_warnings INTERFACE)
+target_compile_options(sot_warnings INTERFACE -Wall -Wextra -Wpedantic
+                                              $<$<BOOL:${SOT_WERROR}>:-Werror>)
+
+add_subdirectory(framework)
+add_subdirectory(components)
+
+if(SOT_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

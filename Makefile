@@ -1,0 +1,60 @@
+# A thin wrapper over CMake. `make run` and `make test` install the missing Debian packages,
+# configure (once), build (incrementally) and run.
+
+BUILD_DIR ?= build
+BUILD_TYPE ?= Release
+JOBS ?= $(shell nproc 2>/dev/null || echo 2)
+CTEST_ARGS ?=
+
+# Debian 12 packages the build and the tests need.
+PACKAGES := cmake g++ ninja-build make libeigen3-dev libboost-dev libboost-system-dev \
+  nlohmann-json3-dev libwebsocketpp-dev liburdfdom-dev liburdfdom-headers-dev libsimbody-dev \
+  libgtest-dev libgmock-dev libbenchmark-dev graphviz clang-format clang-tidy
+
+SUDO := $(shell [ "$$(id -u)" = 0 ] || echo sudo)
+GENERATOR := $(shell command -v ninja >/dev/null 2>&1 && echo "-G Ninja")
+
+.PHONY: all deps configure build run test bench format tidy clean
+
+all: build
+
+deps:
+	@missing=""; \
+	for p in $(PACKAGES); do \
+	  dpkg-query -W -f='$${Status}\n' $$p 2>/dev/null | grep -q '^install ok installed' || missing="$$missing $$p"; \
+	done; \
+	if [ -n "$$missing" ]; then \
+	  echo "deps: installing missing Debian packages:$$missing"; \
+	  $(SUDO) apt-get update -qq && \
+	  DEBIAN_FRONTEND=noninteractive $(SUDO) apt-get install -y -qq --no-install-recommends $$missing \
+	    || { echo "deps: apt-get failed; install these packages by hand:$$missing" >&2; exit 1; }; \
+	else \
+	  echo "deps: all required Debian packages are installed"; \
+	fi
+
+$(BUILD_DIR)/CMakeCache.txt:
+	cmake -S . -B $(BUILD_DIR) $(GENERATOR) -DCMAKE_BUILD_TYPE=$(BUILD_TYPE)
+
+configure: deps
+	@$(MAKE) --no-print-directory $(BUILD_DIR)/CMakeCache.txt
+
+build: configure
+	cmake --build $(BUILD_DIR) -j $(JOBS)
+
+run: build
+	$(BUILD_DIR)/bin/sot-tutorial-demo
+
+test: build
+	cd $(BUILD_DIR) && ctest --output-on-failure -j $(JOBS) $(CTEST_ARGS)
+
+bench: build
+	@for b in $(BUILD_DIR)/bin/sot-bench-*; do echo "== $$b"; $$b || exit 1; done
+
+format:
+	find framework components web tests -name '*.cpp' -o -name '*.hpp' | xargs clang-format -i
+
+tidy: build
+	tests/tools/run_clang_tidy.sh $(BUILD_DIR)
+
+clean:
+	rm -rf $(BUILD_DIR)

@@ -1,0 +1,47 @@
+#include "inverted_pendulum.hpp"
+
+#include <cmath>
+#include <sot/error.hpp>
+
+namespace sot::tutorial {
+
+InvertedPendulum::InvertedPendulum(const std::string& name) : Entity(name) {
+  state_.write(Vector::Zero(4), kNever);
+  setPeriodic(true);
+  evaluateEachTick(force_);
+  addCommand("incr", "Integrate dynamics for time step provided as input",
+             [this](double dt) { incr(positive("time step", dt)); });
+  addCommand("getCartMass", "Get cart mass", [this] { return params_.cartMass; });
+  addCommand("setCartMass", "Set cart mass",
+             [this](double v) { params_.cartMass = positive("cart mass", v); });
+  addCommand("getPendulumMass", "Get pendulum mass", [this] { return params_.pendulumMass; });
+  addCommand("setPendulumMass", "Set pendulum mass",
+             [this](double v) { params_.pendulumMass = positive("pendulum mass", v); });
+  addCommand("getPendulumLength", "Get pendulum length", [this] { return params_.length; });
+  addCommand("setPendulumLength", "Set pendulum length",
+             [this](double v) { params_.length = positive("pendulum length", v); });
+}
+
+double InvertedPendulum::positive(const char* what, double value) {
+  if (!(value > 0.0)) {
+    throw Error(ErrorCode::InvalidArgument,
+                std::string(what) + " must be positive, got " + std::to_string(value));
+  }
+  return value;
+}
+
+void InvertedPendulum::tick(const TickContext& ctx) { integrate(ctx.period, ctx.time); }
+
+void InvertedPendulum::incr(double dt) {
+  Time t = state_.time() == kNever ? 0 : state_.time() + 1;
+  integrate(dt, t);
+}
+
+void InvertedPendulum::integrate(double dt, Time t) {
+  const State s = state_.value().size() == 4 ? State(state_.value()) : State::Zero();
+  const double f = force_(t);
+  state_.mutableValue() = pendulumStep(params_, s, f, dt);
+  state_.commit(t);
+}
+
+}  // namespace sot::tutorial

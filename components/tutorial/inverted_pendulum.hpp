@@ -1,0 +1,33 @@
+#pragma once
+
+#include <sot/entity.hpp>
+
+#include "pendulum_model.hpp"
+
+namespace sot::tutorial {
+
+/// The seed's classical inverted pendulum: input `force` (on the cart), output `state`
+/// (x, theta, dx, dtheta). Integrates its dynamics at every tick over the loop period, or on
+/// demand with the command incr(dt).
+class InvertedPendulum : public Entity {
+ public:
+  static constexpr const char* kDoc = "Classical inverted pendulum dynamic model";
+
+  explicit InvertedPendulum(const std::string& name);
+
+  void tick(const TickContext& ctx) override;
+  /// Integrates over dt at the state's next time step (upstream's incr).
+  void incr(double dt);
+
+  const PendulumParameters& parameters() const { return params_; }
+
+ private:
+  void integrate(double dt, Time t);
+  static double positive(const char* what, double value);
+
+  PendulumParameters params_;
+  Input<double> force_{this, "force", 0.0};
+  Output<Vector> state_{this, "state", Shape{4}};
+};
+
+}  // namespace sot::tutorial

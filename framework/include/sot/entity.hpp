@@ -1,0 +1,109 @@
+#pragma once
+
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "sot/command.hpp"
+#include "sot/signal.hpp"
+
+namespace sot {
+
+/// What an entity's tick hook is told.
+struct TickContext {
+  Time time;      ///< the tick being computed
+  double period;  ///< seconds per tick
+};
+
+struct SignalInfo {
+  std::string name;
+  Direction direction;
+  ValueType type;
+  SignalStatus status;
+  std::string source;  ///< "entity.signal" when plugged, else empty
+  Time time;
+};
+
+struct CommandInfo {
+  std::string name;
+  std::string doc;
+  std::vector<ValueType> args;
+  ValueType returns;
+};
+
+/// Introspection as data: what upstream's help() and displaySignals() show.
+struct EntityInfo {
+  std::string name;
+  std::string type;
+  std::string doc;
+  std::vector<SignalInfo> signals;
+  std::vector<CommandInfo> commands;
+};
+
+/// A named node of the graph owning signals and commands. Components derive from it and declare
+/// their signals as members (they register themselves here) and their commands in the
+/// constructor.
+class Entity {
+ public:
+  explicit Entity(std::string name);
+  Entity(const Entity&) = delete;
+  Entity& operator=(const Entity&) = delete;
+  virtual ~Entity();
+
+  const std::string& name() const { return name_; }
+  /// The factory type name ("InvertedPendulum") and its documentation.
+  const std::string& className() const { return type_; }
+  const std::string& doc() const { return doc_; }
+
+  /// Signals in declaration order.
+  const std::vector<SignalBase*>& signals() const { return signals_; }
+  SignalBase* findSignal(const std::string& name) const;
+  /// Throws sot::Error (NotFound) naming the entity and the signal.
+  SignalBase& signal(const std::string& name) const;
+
+  const std::map<std::string, Command>& commands() const { return commands_; }
+  /// Runs a command; throws sot::Error naming the entity, command and argument at fault.
+  Value call(const std::string& command, const ValueList& args);
+
+  EntityInfo describe() const;
+  /// The upstream text listings, for terminals and logs.
+  std::string help() const;
+  std::string displaySignals() const;
+
+  /// True for entities that act once per tick (devices, integrators, tracers).
+  bool isPeriodic() const { return periodic_; }
+  /// Called once per tick, after the scheduled signals of that tick are up to date. Must not
+  /// allocate, lock or throw.
+  virtual void tick(const TickContext&) {}
+  /// Signals that the scheduler brings up to date at every tick, before tick hooks run.
+  const std::vector<SignalBase*>& tickSignals() const { return tickSignals_; }
+
+ protected:
+  void setDescription(std::string type, std::string doc);
+  void setPeriodic(bool periodic) { periodic_ = periodic; }
+  /// Declares that `s` is evaluated at every tick (an input the tick hook reads, for instance).
+  void evaluateEachTick(SignalBase& s);
+
+  template <class F>
+  void addCommand(std::string name, std::string doc, F&& f) {
+    addCommand(makeCommand(name, std::move(doc), std::forward<F>(f)));
+  }
+  void addCommand(Command command);
+
+ private:
+  friend class SignalBase;
+  friend class Factory;
+  void addSignal(SignalBase& s);
+  void removeSignal(SignalBase& s);
+
+  std::string name_;
+  std::string type_;
+  std::string doc_;
+  bool periodic_ = false;
+  std::vector<SignalBase*> signals_;
+  std::vector<SignalBase*> tickSignals_;
+  std::map<std::string, Command> commands_;
+};
+
+}  // namespace sot

@@ -1,0 +1,33 @@
+#pragma once
+
+#include <nlohmann/json_fwd.hpp>
+#include <string>
+
+#include "sot/entity.hpp"
+#include "sot/value.hpp"
+
+// JSON conversions of the protocol (docs/protocol.md). Only the forward declarations of
+// nlohmann::json are seen here; the translation units that build JSON include the full header.
+
+namespace sot {
+
+class Pool;
+class Factory;
+
+/// Strict conversion: the JSON must have the expected type and shape and hold only finite
+/// numbers; a double accepts an integer. Errors (sot::Error, InvalidArgument) start with `what`.
+Value valueFromJson(const nlohmann::json& j, ValueType type, const Shape& shape,
+                    const std::string& what);
+/// Conversion without an expected type: booleans, integers, numbers, strings, arrays of numbers
+/// (vectors), arrays of equal-length arrays of numbers (matrices), other arrays (lists).
+Value valueFromJsonGuess(const nlohmann::json& j, const std::string& what);
+/// Vectors become arrays, matrices arrays of rows; a non-finite number becomes null.
+nlohmann::json valueToJson(const Value& v);
+
+nlohmann::json toJson(const EntityInfo& info);
+/// {"entities": [{"name", "type"}], "edges": [{"from", "to"}]}
+nlohmann::json graphToJson(const Pool& pool);
+/// [{"type", "plugin", "doc"}]
+nlohmann::json factoryToJson(const Factory& factory);
+
+}  // namespace sot

@@ -1,0 +1,49 @@
+#pragma once
+
+#include <array>
+#include <string>
+#include <unordered_set>
+#include <vector>
+
+#include "sot/pool.hpp"
+
+namespace sot {
+
+/// Evaluates a pool tick by tick. compile() sorts, once, every computed signal that the tick
+/// needs (the entities' tick signals and the extra ones added here) so that each is brought up
+/// to date at most once per tick, dependencies first; then the periodic entities' tick hooks
+/// run in pool order. tick() allocates nothing, takes no lock and never throws.
+class Scheduler {
+ public:
+  explicit Scheduler(Pool& pool) : pool_(pool) {}
+
+  /// Also evaluate this signal at every tick (upstream's device.before.addSignal).
+  void addSignal(SignalBase& s);
+  void removeSignal(SignalBase& s);
+
+  /// Builds the schedule. Throws sot::Error (NotPlugged) naming an input that a scheduled
+  /// signal needs and that has neither plug nor constant, with the chain that needs it.
+  /// Call again after any change of the graph's topology.
+  void compile();
+
+  /// Computes tick t. Returns false after a component threw: the tick stopped there and
+  /// fault() names the entity and the message.
+  bool tick(Time t, double period) noexcept;
+
+  const std::vector<SignalBase*>& schedule() const { return order_; }
+  const std::vector<Entity*>& periodicEntities() const { return periodic_; }
+  const char* fault() const { return fault_.data(); }
+
+ private:
+  void visit(SignalBase* s, std::vector<SignalBase*>& path);
+  void setFault(const SignalBase* signal, const Entity* entity, const char* what) noexcept;
+
+  Pool& pool_;
+  std::vector<SignalBase*> extra_;
+  std::vector<SignalBase*> order_;
+  std::unordered_set<const SignalBase*> marks_;
+  std::vector<Entity*> periodic_;
+  std::array<char, 512> fault_{};
+};
+
+}  // namespace sot

@@ -1,0 +1,286 @@
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <initializer_list>
+#include <limits>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "sot/value.hpp"
+
+namespace sot {
+
+class Entity;
+
+/// Discrete time of the graph: the tick counter.
+using Time = std::int64_t;
+/// The time of a signal that was never computed nor set.
+constexpr Time kNever = std::numeric_limits<Time>::min();
+
+enum class Direction { In, Out };
+
+/// computed: an output with an active callback; constant: an output set to a constant (or written
+/// by its entity), or an input set to a constant; plugged: an input read from an output;
+/// unplugged: an input with neither.
+enum class SignalStatus { Computed, Constant, Plugged, Unplugged };
+
+const char* directionName(Direction d);
+const char* statusName(SignalStatus s);
+
+/// When a computed output is outdated (see docs/signals.md for the exact rule).
+enum class Recompute {
+  OnChange,   ///< only when a dependency changed since the last computation
+  EveryTick,  ///< whenever time advances (time-dependent signals: sensors, clocks, generators)
+};
+
+/// Process-wide switch: with caching off, every read recomputes its signal and everything
+/// upstream. Used to prove that caching changes no result; slow by design.
+void setCachingEnabled(bool enabled);
+bool cachingEnabled();
+
+namespace detail {
+extern bool g_caching;
+}
+
+/// Untyped part of a signal: identity, time stamps, plugs and dependencies.
+class SignalBase {
+ public:
+  SignalBase(const SignalBase&) = delete;
+  SignalBase& operator=(const SignalBase&) = delete;
+  virtual ~SignalBase();
+
+  const std::string& name() const { return name_; }
+  Entity* entity() const { return entity_; }
+  /// "entity.signal", or the bare name for a signal that has no entity.
+  std::string fullName() const;
+  Direction direction() const { return direction_; }
+  ValueType type() const { return type_; }
+  const Shape& shape() const { return shape_; }
+  SignalStatus status() const;
+
+  /// Time of the last recomputation (or of the last write for a stored value). For a plugged
+  /// input, that of its source.
+  Time time() const { return resolve()->time_; }
+  /// Incremented on every change of the value; what dependents compare against.
+  std::uint64_t version() const { return resolve()->version_; }
+  /// The output this input is plugged to, or nullptr.
+  SignalBase* source() const { return source_; }
+  /// Inputs currently plugged to this output.
+  const std::vector<SignalBase*>& consumers() const { return consumers_; }
+  /// Signals this output's callback reads.
+  std::vector<SignalBase*> dependencies() const;
+
+  Recompute policy() const { return policy_; }
+  Time period() const { return period_; }
+  /// Recompute at most every `ticks` ticks (1 = whenever outdated).
+  void setPeriod(Time ticks);
+
+  /// Brings the signal up to date for time t (recomputes it and what it depends on if outdated).
+  void refresh(Time t) {
+    if (hasCallback_ && (t > checked_ || !detail::g_caching)) refreshSlow(t);
+  }
+  /// Like refresh(t), but assumes every dependency is already up to date for t (the scheduler
+  /// calls signals in dependency order).
+  void update(Time t) {
+    if (hasCallback_ && t > checked_) updateSlow(t);
+  }
+  /// True when a read at time t would recompute this signal.
+  bool isOutdated(Time t) const;
+
+  /// Untyped access for the API, the loader and tools. Throw sot::Error on bad input.
+  virtual Value read(Time t) = 0;
+  virtual Value peek() const = 0;
+  /// Sets a constant (checked against type and shape): an output's callback is disabled, an
+  /// input is unplugged.
+  virtual void setValue(const Value& value) = 0;
+  /// Plugs this input to `from` (type-checked, refuses cycles).
+  void plug(SignalBase& from);
+  /// Unplugs this input; it falls back to its constant if it has one.
+  void unplug();
+  /// Re-enables the callback of an output that was set to a constant.
+  void restoreCallback();
+  bool hasFunction() const { return hasFunction_; }
+
+ protected:
+  SignalBase(Entity* entity, std::string name, Direction direction, ValueType type, Shape shape);
+
+  const SignalBase* resolve() const { return source_ ? source_ : this; }
+  void setDependencies(std::initializer_list<SignalBase*> deps, Recompute policy);
+  void markChanged(Time t) {
+    time_ = t;
+    ++version_;
+  }
+  void setFunctionActive(bool active);
+  virtual void compute(Time t) = 0;
+
+  bool hasConstant_ = false;
+
+ private:
+  struct Dependency {
+    SignalBase* signal;
+    const SignalBase* seenNode;
+    std::uint64_t seenVersion;
+  };
+
+  void refreshSlow(Time t);
+  void updateSlow(Time t);
+  bool needsRecompute(Time t) const;
+  void recompute(Time t);
+  void checkNoCycle(const SignalBase& from) const;
+  void detachFromSource();
+
+  Time time_ = kNever;
+  Time checked_ = kNever;
+  std::uint64_t version_ = 0;
+  bool hasCallback_ = false;
+  bool hasFunction_ = false;
+  Recompute policy_ = Recompute::OnChange;
+  Time period_ = 1;
+  std::vector<Dependency> deps_;
+  SignalBase* source_ = nullptr;
+  std::vector<SignalBase*> consumers_;
+  Entity* entity_;
+  std::string name_;
+  Direction direction_;
+  ValueType type_;
+  Shape shape_;
+};
+
+template <class T>
+class Input;
+
+/// An output signal: computed by a callback from declared dependencies, or constant.
+template <class T>
+class Output : public SignalBase {
+ public:
+  /// Writes the new value into its argument (already sized from the previous call, so a
+  /// callback that keeps sizes allocates nothing).
+  using Function = std::function<void(T&, Time)>;
+
+  /// A stored output: its entity writes it (write()), or it is set constant.
+  Output(Entity* entity, std::string name, Shape shape = {})
+      : SignalBase(entity, std::move(name), Direction::Out, ValueTraits<T>::type, shape) {}
+
+  /// A computed output. `deps` lists every signal the callback reads; Recompute::EveryTick for a
+  /// signal that changes with time alone.
+  Output(Entity* entity, std::string name, Function fn, std::initializer_list<SignalBase*> deps,
+         Recompute policy = Recompute::OnChange, Shape shape = {})
+      : Output(entity, std::move(name), shape) {
+    setFunction(std::move(fn), deps, policy);
+  }
+
+  void setFunction(Function fn, std::initializer_list<SignalBase*> deps,
+                   Recompute policy = Recompute::OnChange) {
+    fn_ = std::move(fn);
+    setDependencies(deps, policy);
+    setFunctionActive(true);
+  }
+
+  /// The value at time t (recomputed first if outdated).
+  const T& operator()(Time t) {
+    refresh(t);
+    return value_;
+  }
+  /// The last value, without recomputation.
+  const T& value() const { return value_; }
+
+  /// Sets a constant and disables the callback.
+  void setConstant(const T& v) {
+    setFunctionActive(false);
+    value_ = v;
+    hasConstant_ = true;
+    markChanged(time());
+  }
+  /// The entity's own write of a stored output at time t.
+  void write(const T& v, Time t) {
+    value_ = v;
+    markChanged(t);
+  }
+  /// In-place write access for a stored output; call commit(t) afterwards.
+  T& mutableValue() { return value_; }
+  void commit(Time t) { markChanged(t); }
+
+  Value read(Time t) override { return Value((*this)(t)); }
+  Value peek() const override { return Value(value_); }
+  void setValue(const Value& v) override;
+
+ protected:
+  void compute(Time t) override { fn_(value_, t); }
+
+ private:
+  friend class Input<T>;
+  Function fn_;
+  T value_{};
+};
+
+/// An input signal: plugged to an output of the same type, or set to a constant.
+template <class T>
+class Input : public SignalBase {
+ public:
+  Input(Entity* entity, std::string name, Shape shape = {})
+      : SignalBase(entity, std::move(name), Direction::In, ValueTraits<T>::type, shape) {}
+  Input(Entity* entity, std::string name, const T& initial, Shape shape = {})
+      : Input(entity, std::move(name), shape) {
+    setConstant(initial);
+  }
+
+  /// The value at time t: the source's (brought up to date) or the constant. An unplugged input
+  /// without constant reads as a default value; the scheduler refuses such graphs beforehand.
+  const T& operator()(Time t) {
+    SignalBase* src = source();
+    if (src == nullptr) return constant_;
+    auto* out = static_cast<Output<T>*>(src);
+    out->refresh(t);
+    return out->value_;
+  }
+  const T& value() const {
+    const SignalBase* src = source();
+    return src ? static_cast<const Output<T>*>(src)->value_ : constant_;
+  }
+
+  void plug(Output<T>& from) { SignalBase::plug(from); }
+  /// Sets a constant; unplugs the input.
+  void setConstant(const T& v) {
+    unplug();
+    constant_ = v;
+    hasConstant_ = true;
+    markChanged(time());
+  }
+
+  Value read(Time t) override;
+  Value peek() const override { return Value(value()); }
+  void setValue(const Value& v) override;
+
+ protected:
+  void compute(Time) override {}
+
+ private:
+  T constant_{};
+};
+
+namespace detail {
+[[noreturn]] void throwNotPlugged(const SignalBase& s);
+void checkSettable(const SignalBase& s, const Value& v);
+}  // namespace detail
+
+template <class T>
+void Output<T>::setValue(const Value& v) {
+  detail::checkSettable(*this, v);
+  setConstant(ValueTraits<T>::from(v));
+}
+
+template <class T>
+Value Input<T>::read(Time t) {
+  if (status() == SignalStatus::Unplugged) detail::throwNotPlugged(*this);
+  return Value((*this)(t));
+}
+
+template <class T>
+void Input<T>::setValue(const Value& v) {
+  detail::checkSettable(*this, v);
+  setConstant(ValueTraits<T>::from(v));
+}
+
+}  // namespace sot

@@ -1,0 +1,47 @@
+#include "sot/factory.hpp"
+
+#include "sot/error.hpp"
+
+namespace sot {
+
+void Factory::add(const std::string& type, const std::string& plugin, const std::string& doc,
+                  Creator creator) {
+  auto it = entries_.find(type);
+  if (it != entries_.end()) {
+    throw Error(ErrorCode::AlreadyExists, "entity type '" + type +
+                                              "' is already registered by plugin '" +
+                                              it->second.entry.plugin + "'");
+  }
+  entries_.emplace(type, Item{{type, plugin, doc}, std::move(creator)});
+}
+
+std::unique_ptr<Entity> Factory::create(const std::string& type, const std::string& name) const {
+  auto it = entries_.find(type);
+  if (it == entries_.end()) {
+    std::string known;
+    for (const auto& [key, item] : entries_) known += (known.empty() ? "" : ", ") + key;
+    throw Error(ErrorCode::NotFound, "unknown entity type '" + type + "' (known types: " +
+                                         (known.empty() ? "none, load a plugin first" : known) +
+                                         ")");
+  }
+  std::unique_ptr<Entity> entity;
+  try {
+    entity = it->second.creator(name);
+  } catch (const Error& e) {
+    throw Error(e.code(), "creating " + type + " '" + name + "': " + e.what());
+  } catch (const std::exception& e) {
+    throw Error(ErrorCode::Internal, "creating " + type + " '" + name + "': " + e.what());
+  }
+  entity->type_ = type;
+  if (entity->doc_.empty()) entity->doc_ = it->second.entry.doc;
+  return entity;
+}
+
+std::vector<FactoryEntry> Factory::list() const {
+  std::vector<FactoryEntry> out;
+  out.reserve(entries_.size());
+  for (const auto& [key, item] : entries_) out.push_back(item.entry);
+  return out;
+}
+
+}  // namespace sot

@@ -1,0 +1,132 @@
+#include "sot/plugin_loader.hpp"
+
+#include <dlfcn.h>
+#include <sys/stat.h>
+
+#include <cstdlib>
+
+#include "sot/error.hpp"
+#include "sot/plugin.hpp"
+
+#ifndef SOT_DEFAULT_PLUGIN_DIR
+#define SOT_DEFAULT_PLUGIN_DIR ""
+#endif
+
+namespace sot {
+
+namespace {
+
+bool isFile(const std::string& path) {
+  struct stat st {};
+  return ::stat(path.c_str(), &st) == 0 && S_ISREG(st.st_mode);
+}
+
+std::vector<std::string> splitPath(const char* text) {
+  std::vector<std::string> out;
+  if (text == nullptr) return out;
+  std::string s(text);
+  std::size_t start = 0;
+  while (start <= s.size()) {
+    std::size_t end = s.find(':', start);
+    if (end == std::string::npos) end = s.size();
+    if (end > start) out.push_back(s.substr(start, end - start));
+    start = end + 1;
+  }
+  return out;
+}
+
+[[noreturn]] void refuse(const std::string& file, const std::string& why) {
+  throw Error(ErrorCode::PluginError, "cannot load plugin " + file + ": " + why);
+}
+
+/// Owns a dlopen handle until release(); closes it when a load is refused.
+class Handle {
+ public:
+  explicit Handle(void* h) : h_(h) {}
+  Handle(const Handle&) = delete;
+  Handle& operator=(const Handle&) = delete;
+  ~Handle() {
+    if (h_ != nullptr) ::dlclose(h_);
+  }
+  void* get() const { return h_; }
+  void release() { h_ = nullptr; }
+
+ private:
+  void* h_;
+};
+
+}  // namespace
+
+const char* defaultPluginDir() { return SOT_DEFAULT_PLUGIN_DIR; }
+
+PluginLoader::PluginLoader(Factory& factory) : factory_(factory) {
+  path_ = splitPath(std::getenv("SOT_PLUGIN_PATH"));
+  if (*defaultPluginDir() != '\0') path_.emplace_back(defaultPluginDir());
+}
+
+std::string PluginLoader::find(const std::string& plugin) const {
+  if (plugin.find('/') != std::string::npos) return isFile(plugin) ? plugin : std::string();
+  for (const std::string& dir : path_) {
+    std::string candidate = dir + "/sot_" + plugin + ".so";
+    if (isFile(candidate)) return candidate;
+  }
+  return {};
+}
+
+std::vector<std::string> PluginLoader::loaded() const {
+  std::vector<std::string> out;
+  for (const Loaded& l : loaded_) out.push_back(l.name);
+  return out;
+}
+
+std::string PluginLoader::load(const std::string& plugin) {
+  for (const Loaded& l : loaded_) {
+    if (l.name == plugin || l.file == plugin) return l.name;
+  }
+  std::string file = find(plugin);
+  if (file.empty()) {
+    std::string where;
+    for (const std::string& dir : path_) where += (where.empty() ? "" : ":") + dir;
+    refuse(plugin, "no such file (search path: " + (where.empty() ? "empty" : where) +
+                       "; set SOT_PLUGIN_PATH to add folders)");
+  }
+  for (const Loaded& l : loaded_) {
+    if (l.file == file) return l.name;
+  }
+  ::dlerror();
+  Handle handle(::dlopen(file.c_str(), RTLD_NOW | RTLD_LOCAL));
+  if (handle.get() == nullptr) {
+    const char* err = ::dlerror();
+    refuse(file, std::string("not a loadable shared library: ") + (err ? err : "unknown error"));
+  }
+  using EntryFn = const SotPluginEntry* (*)();
+  auto entryFn = reinterpret_cast<EntryFn>(::dlsym(handle.get(), SOT_PLUGIN_ENTRY_SYMBOL));
+  if (entryFn == nullptr) {
+    refuse(file, "no entry point '" SOT_PLUGIN_ENTRY_SYMBOL "' (is it a sot plugin?)");
+  }
+  const SotPluginEntry* entry = entryFn();
+  if (entry == nullptr || entry->name == nullptr || entry->registerFn == nullptr) {
+    refuse(file, "its entry point returned an incomplete description");
+  }
+  if (entry->abiVersion != kPluginAbiVersion || entry->compilerAbi != __GXX_ABI_VERSION) {
+    refuse(file, "ABI mismatch: plugin built for ABI " + std::to_string(entry->abiVersion) +
+                     " (compiler ABI " + std::to_string(entry->compilerAbi) +
+                     "), framework has ABI " + std::to_string(kPluginAbiVersion) +
+                     " (compiler ABI " + std::to_string(__GXX_ABI_VERSION) + "); rebuild it");
+  }
+  std::string name = entry->name;
+  for (const Loaded& l : loaded_) {
+    if (l.name == name)
+      refuse(file, "a plugin named '" + name + "' is already loaded from " + l.file);
+  }
+  try {
+    registerPlugin(factory_, name, entry->registerFn);
+  } catch (const Error& e) {
+    refuse(file, e.what());
+  }
+  handle.release();
+  loaded_.push_back({name, file});
+  return name;
+}
+
+}  // namespace sot

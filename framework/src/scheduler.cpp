@@ -1,0 +1,100 @@
+#include "sot/scheduler.hpp"
+
+#include <algorithm>
+#include <cstdio>
+
+#include "sot/error.hpp"
+
+namespace sot {
+
+void Scheduler::addSignal(SignalBase& s) {
+  if (std::find(extra_.begin(), extra_.end(), &s) == extra_.end()) extra_.push_back(&s);
+}
+
+void Scheduler::removeSignal(SignalBase& s) {
+  extra_.erase(std::remove(extra_.begin(), extra_.end(), &s), extra_.end());
+}
+
+void Scheduler::visit(SignalBase* s, std::vector<SignalBase*>& path) {
+  if (!marks_.insert(s).second) return;
+  path.push_back(s);
+  if (s->direction() == Direction::In) {
+    if (s->status() == SignalStatus::Unplugged) {
+      std::string chain;
+      for (auto it = path.rbegin(); it != path.rend(); ++it) {
+        chain += (chain.empty() ? "" : " <- needed by ") + (*it)->fullName();
+      }
+      throw Error(ErrorCode::NotPlugged,
+                  "signal " + s->fullName() + " is not plugged and has no value (" + chain + ")");
+    }
+    if (s->source() != nullptr) visit(s->source(), path);
+  } else {
+    for (SignalBase* dep : s->dependencies()) visit(dep, path);
+    if (s->hasFunction()) order_.push_back(s);
+  }
+  path.pop_back();
+}
+
+void Scheduler::compile() {
+  std::vector<SignalBase*> order;
+  std::vector<Entity*> periodic;
+  order_.swap(order);
+  marks_.clear();
+  try {
+    std::vector<SignalBase*> path;
+    for (Entity* e : pool_.entities()) {
+      for (SignalBase* s : e->tickSignals()) visit(s, path);
+      if (e->isPeriodic()) periodic.push_back(e);
+    }
+    for (SignalBase* s : extra_) visit(s, path);
+  } catch (...) {
+    order_.swap(order);
+    throw;
+  }
+  periodic_.swap(periodic);
+  marks_.clear();
+  fault_[0] = '\0';
+}
+
+void Scheduler::setFault(const SignalBase* signal, const Entity* entity,
+                         const char* what) noexcept {
+  if (signal != nullptr) {
+    const char* owner = signal->entity() ? signal->entity()->name().c_str() : "";
+    std::snprintf(fault_.data(), fault_.size(), "signal %s.%s: %s", owner, signal->name().c_str(),
+                  what);
+  } else {
+    std::snprintf(fault_.data(), fault_.size(), "entity %s: %s",
+                  entity ? entity->name().c_str() : "?", what);
+  }
+}
+
+bool Scheduler::tick(Time t, double period) noexcept {
+  const SignalBase* signal = nullptr;
+  const Entity* entity = nullptr;
+  try {
+    const bool caching = cachingEnabled();
+    for (SignalBase* s : order_) {
+      signal = s;
+      if (caching) {
+        s->update(t);
+      } else {
+        s->refresh(t);
+      }
+    }
+    signal = nullptr;
+    const TickContext ctx{t, period};
+    for (Entity* e : periodic_) {
+      entity = e;
+      e->tick(ctx);
+    }
+  } catch (const std::exception& e) {
+    setFault(signal, entity, e.what());
+    return false;
+  } catch (...) {
+    setFault(signal, entity, "unknown exception");
+    return false;
+  }
+  return true;
+}
+
+}  // namespace sot
