@@ -14,6 +14,23 @@ void throwNotPlugged(const SignalBase& s) {
   throw Error(ErrorCode::NotPlugged, "signal " + s.fullName() + " is not plugged and has no value");
 }
 
+void checkReadable(const SignalBase& s) {
+  std::vector<const SignalBase*> stack{&s};
+  std::vector<const SignalBase*> visited;
+  while (!stack.empty()) {
+    const SignalBase* node = stack.back();
+    stack.pop_back();
+    if (std::find(visited.begin(), visited.end(), node) != visited.end()) continue;
+    visited.push_back(node);
+    if (node->direction() == Direction::In) {
+      if (node->status() == SignalStatus::Unplugged) throwNotPlugged(*node);
+      if (node->source() != nullptr) stack.push_back(node->source());
+    } else if (node->status() == SignalStatus::Computed) {
+      for (const SignalBase* dep : node->dependencies()) stack.push_back(dep);
+    }
+  }
+}
+
 void checkSettable(const SignalBase& s, const Value& v) {
   checkValue(v, s.type(), s.shape(), "signal " + s.fullName());
 }

@@ -151,6 +151,13 @@ class SignalBase {
 template <class T>
 class Input;
 
+namespace detail {
+[[noreturn]] void throwNotPlugged(const SignalBase& s);
+void checkSettable(const SignalBase& s, const Value& v);
+/// Throws sot::Error (NotPlugged) if computing `s` would read an unplugged input.
+void checkReadable(const SignalBase& s);
+}  // namespace detail
+
 /// An output signal: computed by a callback from declared dependencies, or constant.
 template <class T>
 class Output : public SignalBase {
@@ -202,7 +209,10 @@ class Output : public SignalBase {
   T& mutableValue() { return value_; }
   void commit(Time t) { markChanged(t); }
 
-  Value read(Time t) override { return Value((*this)(t)); }
+  Value read(Time t) override {
+    detail::checkReadable(*this);
+    return Value((*this)(t));
+  }
   Value peek() const override { return Value(value_); }
   void setValue(const Value& v) override;
 
@@ -260,11 +270,6 @@ class Input : public SignalBase {
   T constant_{};
 };
 
-namespace detail {
-[[noreturn]] void throwNotPlugged(const SignalBase& s);
-void checkSettable(const SignalBase& s, const Value& v);
-}  // namespace detail
-
 template <class T>
 void Output<T>::setValue(const Value& v) {
   detail::checkSettable(*this, v);
@@ -273,7 +278,7 @@ void Output<T>::setValue(const Value& v) {
 
 template <class T>
 Value Input<T>::read(Time t) {
-  if (status() == SignalStatus::Unplugged) detail::throwNotPlugged(*this);
+  detail::checkReadable(*this);
   return Value((*this)(t));
 }
 

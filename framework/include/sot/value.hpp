@@ -39,6 +39,10 @@ class Value {
   Value(Matrix v) : data_(std::move(v)) {}
   Value(const Homogeneous& v) : data_(v) {}
   Value(ValueList v) : data_(std::move(v)) {}
+  /// Any other Eigen expression: fixed 4x4 ones become homogeneous matrices, one-dimensional ones
+  /// vectors, the rest matrices.
+  template <class Derived>
+  Value(const Eigen::MatrixBase<Derived>& m) : data_(evaluate(m)) {}
 
   ValueType type() const;
   bool isNone() const { return std::holds_alternative<std::monostate>(data_); }
@@ -58,6 +62,19 @@ class Value {
   bool operator!=(const Value& other) const { return !(*this == other); }
 
  private:
+  template <class Derived>
+  static auto evaluate(const Eigen::MatrixBase<Derived>& m) {
+    if constexpr (Derived::RowsAtCompileTime == 4 && Derived::ColsAtCompileTime == 4) {
+      return Homogeneous(m);
+    } else if constexpr (Derived::ColsAtCompileTime == 1) {
+      return Vector(m);
+    } else if constexpr (Derived::RowsAtCompileTime == 1) {
+      return Vector(m.transpose());
+    } else {
+      return Matrix(m);
+    }
+  }
+
   std::variant<std::monostate, bool, std::int64_t, double, std::string, Vector, Matrix, Homogeneous,
                ValueList>
       data_;

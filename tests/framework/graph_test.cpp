@@ -1,0 +1,85 @@
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sot/graph.hpp>
+#include <sot/json.hpp>
+
+#include "test_signals.hpp"
+
+namespace sot {
+namespace {
+
+TEST(Graph, EdgesListEveryPlug) {
+  Pool pool;
+  auto& c = static_cast<test::Clock&>(pool.add(std::make_unique<test::Clock>("clock")));
+  auto& l = static_cast<test::Offset&>(pool.add(std::make_unique<test::Offset>("left")));
+  l.x.plug(c.value);
+  std::vector<GraphEdge> edges = graphEdges(pool);
+  ASSERT_EQ(edges.size(), 1u);
+  EXPECT_EQ(edges[0].from, "clock.value");
+  EXPECT_EQ(edges[0].to, "left.x");
+}
+
+TEST(Graph, DotHasNodesAndLabelledEdges) {
+  Pool pool;
+  auto& c = static_cast<test::Clock&>(pool.add(std::make_unique<test::Clock>("clock")));
+  auto& l = static_cast<test::Offset&>(pool.add(std::make_unique<test::Offset>("left")));
+  l.x.plug(c.value);
+  std::string dot = graphToDot(pool);
+  EXPECT_NE(dot.find("\"clock\" [label=\"clock\\nClock\"];"), std::string::npos) << dot;
+  EXPECT_NE(dot.find("\"clock\" -> \"left\" [label=\"value -> x\"];"), std::string::npos) << dot;
+}
+
+TEST(Graph, GraphvizAcceptsTheDot) {
+  // Entity names are restricted by the pool, but the exporter must escape anyway.
+  Pool pool;
+  auto& c = static_cast<test::Clock&>(pool.add(std::make_unique<test::Clock>("clock")));
+  auto& l = static_cast<test::Offset&>(pool.add(std::make_unique<test::Offset>("left")));
+  auto& s = static_cast<test::Sum&>(pool.add(std::make_unique<test::Sum>("sum")));
+  l.x.plug(c.value);
+  s.a.plug(l.y);
+  s.b.plug(c.value);
+  const std::string file = ::testing::TempDir() + "sot_graph_test.dot";
+  std::ofstream(file) << graphToDot(pool);
+  const std::string command = std::string(SOT_DOT_EXECUTABLE) + " -Tcanon " + file + " 2>&1";
+  FILE* pipe = ::popen(command.c_str(), "r");
+  ASSERT_NE(pipe, nullptr);
+  std::string out;
+  char buffer[256];
+  while (std::fgets(buffer, sizeof(buffer), pipe) != nullptr) out += buffer;
+  int status = ::pclose(pipe);
+  EXPECT_EQ(status, 0) << out;
+  EXPECT_NE(out.find("clock -> left"), std::string::npos) << out;
+  EXPECT_NE(out.find("left -> sum"), std::string::npos) << out;
+}
+
+TEST(Graph, JsonExport) {
+  Pool pool;
+  auto& c = static_cast<test::Clock&>(pool.add(std::make_unique<test::Clock>("clock")));
+  auto& l = static_cast<test::Offset&>(pool.add(std::make_unique<test::Offset>("left")));
+  l.x.plug(c.value);
+  nlohmann::json j = graphToJson(pool);
+  EXPECT_EQ(j, nlohmann::json::parse(R"({
+    "entities": [{"name": "clock", "type": "Clock"}, {"name": "left", "type": "Offset"}],
+    "edges": [{"from": "clock.value", "to": "left.x"}]})"));
+}
+
+TEST(Graph, EntityDescriptionJson) {
+  test::Offset e("e");
+  e.x.setConstant(1.0);
+  e.y(4);
+  nlohmann::json j = toJson(e.describe());
+  EXPECT_EQ(j["name"], "e");
+  EXPECT_EQ(j["type"], "Offset");
+  EXPECT_EQ(
+      j["signals"][0],
+      nlohmann::json::parse(
+          R"({"name":"x","direction":"in","type":"double","status":"constant","time":null})"));
+  EXPECT_EQ(j["signals"][1]["time"], 4);
+  EXPECT_TRUE(j["commands"].is_array());
+}
+
+}  // namespace
+}  // namespace sot

@@ -1,0 +1,269 @@
+#include <gtest/gtest.h>
+
+#include <sot/error.hpp>
+#include <sot/pool.hpp>
+
+#include "test_signals.hpp"
+
+namespace sot {
+namespace {
+
+using test::Clock;
+using test::Offset;
+using test::Sum;
+
+TEST(Signal, ConstantOutputNeverCallsItsCallback) {
+  Offset e("e");
+  e.x.setConstant(2.0);
+  e.y.setConstant(10.0);
+  EXPECT_EQ(e.y(5), 10.0);
+  EXPECT_EQ(e.y(6), 10.0);
+  EXPECT_EQ(e.computations, 0);
+  EXPECT_EQ(e.y.status(), SignalStatus::Constant);
+}
+
+TEST(Signal, RestoredCallbackComputesAgain) {
+  Offset e("e");
+  e.x.setConstant(2.0);
+  e.y.setConstant(10.0);
+  e.y.restoreCallback();
+  EXPECT_EQ(e.y.status(), SignalStatus::Computed);
+  EXPECT_EQ(e.y(1), 3.0);
+  EXPECT_EQ(e.computations, 1);
+}
+
+TEST(Signal, OnChangeSignalIsComputedOnceWhileInputsStay) {
+  Offset e("e");
+  e.x.setConstant(2.0);
+  EXPECT_EQ(e.y(0), 3.0);
+  EXPECT_EQ(e.y(1), 3.0);
+  EXPECT_EQ(e.y(7), 3.0);
+  EXPECT_EQ(e.computations, 1);
+  EXPECT_EQ(e.y.time(), 0);
+}
+
+TEST(Signal, EveryTickSignalRecomputesOncePerNewTime) {
+  Clock c("c");
+  EXPECT_EQ(c.value(3), 3.0);
+  EXPECT_EQ(c.value(3), 3.0);
+  EXPECT_EQ(c.computations, 1);
+  EXPECT_EQ(c.value(4), 4.0);
+  EXPECT_EQ(c.computations, 2);
+  // An earlier time is not "later than s.t": no recomputation, the latest value stays.
+  EXPECT_EQ(c.value(2), 4.0);
+  EXPECT_EQ(c.computations, 2);
+}
+
+TEST(Signal, PluggedInputFollowsItsSource) {
+  Clock c("c");
+  Offset e("e");
+  e.x.plug(c.value);
+  EXPECT_EQ(e.x.status(), SignalStatus::Plugged);
+  EXPECT_EQ(e.y(1), 2.0);
+  EXPECT_EQ(e.y(2), 3.0);
+  EXPECT_EQ(e.computations, 2);
+  EXPECT_EQ(e.x.time(), 2);
+}
+
+TEST(Signal, DependencyRecomputedLaterMakesDependentOutdated) {
+  Clock c("c");
+  Offset e("e");
+  e.x.plug(c.value);
+  EXPECT_EQ(e.y(1), 2.0);
+  // Someone else reads the source at t=2: it is recomputed later than e.y.
+  EXPECT_EQ(c.value(2), 2.0);
+  EXPECT_TRUE(e.y.isOutdated(3));
+  EXPECT_EQ(e.y(3), 4.0);
+  EXPECT_EQ(e.computations, 2);
+}
+
+TEST(Signal, NotOutdatedAtItsOwnTimeEvenIfAnInputChanged) {
+  Offset e("e");
+  e.x.setConstant(1.0);
+  EXPECT_EQ(e.y(4), 2.0);
+  e.x.setConstant(5.0);
+  // t > s.t fails: the new constant shows at the next time.
+  EXPECT_FALSE(e.y.isOutdated(4));
+  EXPECT_EQ(e.y(4), 2.0);
+  EXPECT_TRUE(e.y.isOutdated(5));
+  EXPECT_EQ(e.y(5), 6.0);
+}
+
+TEST(Signal, PeriodLimitsRecomputation) {
+  Clock c("c");
+  Offset e("e");
+  e.x.plug(c.value);
+  e.y.setPeriod(3);
+  std::vector<double> seen;
+  for (Time t = 0; t < 8; ++t) seen.push_back(e.y(t));
+  EXPECT_EQ(seen, (std::vector<double>{1, 1, 1, 4, 4, 4, 7, 7}));
+  EXPECT_EQ(e.computations, 3);
+  EXPECT_THROW(e.y.setPeriod(0), Error);
+}
+
+TEST(Signal, UnplugFallsBackToConstantAndDependentsNotice) {
+  Clock c("c");
+  Offset e("e");
+  e.x.setConstant(100.0);
+  e.x.plug(c.value);
+  EXPECT_EQ(e.y(1), 2.0);
+  e.x.unplug();
+  EXPECT_EQ(e.x.status(), SignalStatus::Constant);
+  EXPECT_EQ(e.y(2), 101.0);
+  EXPECT_TRUE(c.value.consumers().empty());
+}
+
+TEST(Signal, UnplugWithoutConstantReportsUnplugged) {
+  Clock c("c");
+  Offset e("e");
+  e.x.plug(c.value);
+  e.x.unplug();
+  EXPECT_EQ(e.x.status(), SignalStatus::Unplugged);
+  try {
+    e.x.read(3);
+    FAIL() << "expected NotPlugged";
+  } catch (const Error& err) {
+    EXPECT_EQ(err.code(), ErrorCode::NotPlugged);
+    EXPECT_NE(std::string(err.what()).find("e.x"), std::string::npos);
+  }
+}
+
+TEST(Signal, ReplugToAnotherSourceRecomputesEvenWithEqualVersions) {
+  Offset a("a", 0.0);
+  Offset b("b", 0.0);
+  a.x.setConstant(1.0);
+  b.x.setConstant(2.0);
+  Offset e("e");
+  e.x.plug(a.y);
+  EXPECT_EQ(e.y(1), 2.0);
+  EXPECT_EQ(b.y(1), 2.0);  // b.y now has the same version as a.y
+  ASSERT_EQ(a.y.version(), b.y.version());
+  e.x.plug(b.y);
+  EXPECT_EQ(e.y(2), 3.0);
+}
+
+TEST(Signal, ConstantOverridesCallbackAndPropagates) {
+  Clock c("c");
+  Offset e("e");
+  e.x.plug(c.value);
+  EXPECT_EQ(e.y(1), 2.0);
+  c.value.setConstant(-5.0);
+  EXPECT_EQ(c.value.status(), SignalStatus::Constant);
+  EXPECT_EQ(e.y(2), -4.0);
+  EXPECT_EQ(c.value(3), -5.0);
+  EXPECT_EQ(c.computations, 1);
+}
+
+TEST(Signal, DiamondComputesEachSignalOncePerTick) {
+  Clock c("c");
+  Offset l("l");
+  Offset r("r", 2.0);
+  Sum s("s");
+  l.x.plug(c.value);
+  r.x.plug(c.value);
+  s.a.plug(l.y);
+  s.b.plug(r.y);
+  for (Time t = 0; t < 5; ++t) EXPECT_EQ(s.sum(t), 2.0 * t + 3.0);
+  EXPECT_EQ(c.computations, 5);
+  EXPECT_EQ(l.computations, 5);
+  EXPECT_EQ(r.computations, 5);
+  EXPECT_EQ(s.computations, 5);
+}
+
+TEST(Signal, PlugChecksTypes) {
+  Offset e("e");
+  Input<Vector> v(nullptr, "v");
+  try {
+    v.SignalBase::plug(e.y);
+    FAIL() << "expected TypeMismatch";
+  } catch (const Error& err) {
+    EXPECT_EQ(err.code(), ErrorCode::TypeMismatch);
+    EXPECT_NE(std::string(err.what()).find("e.y (double)"), std::string::npos);
+    EXPECT_NE(std::string(err.what()).find("v (vector)"), std::string::npos);
+  }
+  EXPECT_EQ(v.status(), SignalStatus::Unplugged);
+  EXPECT_THROW(e.y.plug(e.y), Error);  // into an output
+  Offset f("f");
+  EXPECT_THROW(f.x.SignalBase::plug(e.x), Error);  // from an input
+}
+
+TEST(Signal, SetValueChecksTypeSizeAndFiniteness) {
+  Input<Vector> v(nullptr, "v", Shape{3});
+  EXPECT_THROW(v.setValue(Value(1.0)), Error);
+  EXPECT_THROW(v.setValue(Value(Vector::Zero(2))), Error);
+  Vector bad = Vector::Zero(3);
+  bad(1) = std::numeric_limits<double>::quiet_NaN();
+  try {
+    v.setValue(Value(bad));
+    FAIL();
+  } catch (const Error& err) {
+    EXPECT_NE(std::string(err.what()).find("signal v: non-finite"), std::string::npos);
+  }
+  v.setValue(Value(Vector::Ones(3)));
+  EXPECT_EQ(v.value(), Vector::Ones(3));
+  Input<double> d(nullptr, "d");
+  d.setValue(Value(2));  // an integer is a valid double
+  EXPECT_EQ(d.value(), 2.0);
+}
+
+TEST(Signal, CycleIsRefusedNamingTheSignals) {
+  Offset a("a");
+  Offset b("b");
+  Offset c("c");
+  a.x.setConstant(0.0);
+  b.x.plug(a.y);
+  c.x.plug(b.y);
+  try {
+    a.x.plug(c.y);
+    FAIL() << "expected Cycle";
+  } catch (const Error& err) {
+    EXPECT_EQ(err.code(), ErrorCode::Cycle);
+    EXPECT_STREQ(err.what(),
+                 "plugging c.y into a.x would close a cycle: a.x -> a.y -> b.x -> b.y -> c.x -> "
+                 "c.y -> a.x");
+  }
+  EXPECT_EQ(a.x.status(), SignalStatus::Constant);
+  EXPECT_EQ(c.y(1), 3.0);
+}
+
+TEST(Signal, SelfLoopThroughOneEntityIsACycle) {
+  Offset a("a");
+  EXPECT_THROW(a.x.plug(a.y), Error);
+}
+
+TEST(Signal, DestroyedSourceLeavesConsumersSafe) {
+  Offset e("e");
+  e.x.setConstant(7.0);
+  {
+    Clock c("c");
+    e.x.plug(c.value);
+    EXPECT_EQ(e.y(1), 2.0);
+  }
+  EXPECT_EQ(e.x.status(), SignalStatus::Constant);
+  EXPECT_EQ(e.y(2), 8.0);
+}
+
+TEST(Signal, IsOutdatedAgreesWithRecomputation) {
+  Clock c("c");
+  Offset e("e");
+  e.x.plug(c.value);
+  e.y.setPeriod(2);
+  for (Time t = 0; t < 10; ++t) {
+    bool outdated = e.y.isOutdated(t);
+    int before = e.computations;
+    e.y(t);
+    EXPECT_EQ(outdated, e.computations > before) << "t=" << t;
+  }
+}
+
+TEST(Signal, GenericAccessReadsAndPeeks) {
+  Offset e("e");
+  e.x.setValue(Value(1.5));
+  EXPECT_EQ(e.y.read(0).asDouble(), 2.5);
+  EXPECT_EQ(e.y.peek().asDouble(), 2.5);
+  EXPECT_EQ(e.y.fullName(), "e.y");
+  EXPECT_EQ(e.y.dependencies(), std::vector<SignalBase*>{&e.x});
+}
+
+}  // namespace
+}  // namespace sot
