@@ -16,9 +16,15 @@ namespace sot {
 
 namespace {
 
-bool isFile(const std::string& path) {
+/// The absolute path without links or dots of a regular file, or empty: one file, one name.
+std::string canonical(const std::string& path) {
   struct stat st {};
-  return ::stat(path.c_str(), &st) == 0 && S_ISREG(st.st_mode);
+  if (::stat(path.c_str(), &st) != 0 || !S_ISREG(st.st_mode)) return {};
+  char* real = ::realpath(path.c_str(), nullptr);
+  if (real == nullptr) return {};
+  std::string out(real);
+  std::free(real);
+  return out;
 }
 
 std::vector<std::string> splitPath(const char* text) {
@@ -65,10 +71,10 @@ PluginLoader::PluginLoader(Factory& factory) : factory_(factory) {
 }
 
 std::string PluginLoader::find(const std::string& plugin) const {
-  if (plugin.find('/') != std::string::npos) return isFile(plugin) ? plugin : std::string();
+  if (plugin.find('/') != std::string::npos) return canonical(plugin);
   for (const std::string& dir : path_) {
-    std::string candidate = dir + "/sot_" + plugin + ".so";
-    if (isFile(candidate)) return candidate;
+    std::string file = canonical(dir + "/sot_" + plugin + ".so");
+    if (!file.empty()) return file;
   }
   return {};
 }
@@ -79,9 +85,35 @@ std::vector<std::string> PluginLoader::loaded() const {
   return out;
 }
 
+const SotPluginEntry* PluginLoader::entryOf(void* handle, const std::string& file) {
+  using EntryFn = const SotPluginEntry* (*)();
+  auto entryFn = reinterpret_cast<EntryFn>(::dlsym(handle, SOT_PLUGIN_ENTRY_SYMBOL));
+  if (entryFn == nullptr) {
+    refuse(file, "no entry point '" SOT_PLUGIN_ENTRY_SYMBOL "' (is it a sot plugin?)");
+  }
+  const SotPluginEntry* entry = nullptr;
+  try {
+    entry = entryFn();
+  } catch (...) {
+    refuse(file, "its entry point threw an exception");
+  }
+  if (entry == nullptr) refuse(file, "its entry point returned nothing");
+  // The version comes first: the other fields' layout depends on it.
+  if (entry->abiVersion != kPluginAbiVersion || entry->compilerAbi != __GXX_ABI_VERSION) {
+    refuse(file, "ABI mismatch: plugin built for ABI " + std::to_string(entry->abiVersion) +
+                     " (compiler ABI " + std::to_string(entry->compilerAbi) +
+                     "), framework has ABI " + std::to_string(kPluginAbiVersion) +
+                     " (compiler ABI " + std::to_string(__GXX_ABI_VERSION) + "); rebuild it");
+  }
+  if (entry->name == nullptr || entry->registerFn == nullptr) {
+    refuse(file, "its entry point returned an incomplete description");
+  }
+  return entry;
+}
+
 std::string PluginLoader::load(const std::string& plugin) {
   for (const Loaded& l : loaded_) {
-    if (l.name == plugin || l.file == plugin) return l.name;
+    if (l.name == plugin) return l.name;
   }
   std::string file = find(plugin);
   if (file.empty()) {
@@ -99,25 +131,12 @@ std::string PluginLoader::load(const std::string& plugin) {
     const char* err = ::dlerror();
     refuse(file, std::string("not a loadable shared library: ") + (err ? err : "unknown error"));
   }
-  using EntryFn = const SotPluginEntry* (*)();
-  auto entryFn = reinterpret_cast<EntryFn>(::dlsym(handle.get(), SOT_PLUGIN_ENTRY_SYMBOL));
-  if (entryFn == nullptr) {
-    refuse(file, "no entry point '" SOT_PLUGIN_ENTRY_SYMBOL "' (is it a sot plugin?)");
-  }
-  const SotPluginEntry* entry = entryFn();
-  if (entry == nullptr || entry->name == nullptr || entry->registerFn == nullptr) {
-    refuse(file, "its entry point returned an incomplete description");
-  }
-  if (entry->abiVersion != kPluginAbiVersion || entry->compilerAbi != __GXX_ABI_VERSION) {
-    refuse(file, "ABI mismatch: plugin built for ABI " + std::to_string(entry->abiVersion) +
-                     " (compiler ABI " + std::to_string(entry->compilerAbi) +
-                     "), framework has ABI " + std::to_string(kPluginAbiVersion) +
-                     " (compiler ABI " + std::to_string(__GXX_ABI_VERSION) + "); rebuild it");
-  }
+  const SotPluginEntry* entry = entryOf(handle.get(), file);
   std::string name = entry->name;
   for (const Loaded& l : loaded_) {
-    if (l.name == name)
+    if (l.name == name) {
       refuse(file, "a plugin named '" + name + "' is already loaded from " + l.file);
+    }
   }
   try {
     registerPlugin(factory_, name, entry->registerFn);

@@ -5,6 +5,8 @@
 
 #include "sot/factory.hpp"
 
+struct SotPluginEntry;
+
 namespace sot {
 
 /// Loads plugins (shared libraries) into a factory. A refused plugin leaves the factory and the
@@ -28,10 +30,12 @@ class PluginLoader {
 
   /// Names of the plugins loaded so far.
   std::vector<std::string> loaded() const;
-  /// The file a plugin name resolves to on the search path (empty if none).
+  /// The file a plugin name resolves to on the search path, as a canonical path (empty if none).
   std::string find(const std::string& plugin) const;
 
  private:
+  static const SotPluginEntry* entryOf(void* handle, const std::string& file);
+
   struct Loaded {
     std::string name;
     std::string file;
