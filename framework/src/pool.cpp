@@ -30,6 +30,7 @@ Entity& Pool::add(std::unique_ptr<Entity> entity) {
   Entity* raw = entity.get();
   byName_.emplace(raw->name(), std::move(entity));
   order_.push_back(raw);
+  ++generation_;
   return *raw;
 }
 
@@ -46,6 +47,7 @@ void Pool::remove(const std::string& name) {
   if (it == byName_.end()) throw Error(ErrorCode::NotFound, "no entity named '" + name + "'");
   order_.erase(std::remove(order_.begin(), order_.end(), it->second.get()), order_.end());
   byName_.erase(it);
+  ++generation_;
 }
 
 void Pool::clear() {
@@ -55,6 +57,7 @@ void Pool::clear() {
     order_.pop_back();
     byName_.erase(last->name());
   }
+  ++generation_;
 }
 
 Entity* Pool::find(const std::string& name) const {
@@ -79,6 +82,7 @@ SignalBase& Pool::signal(const std::string& path) const {
 void Pool::plug(const std::string& from, const std::string& to) {
   SignalBase& src = signal(from);
   signal(to).plug(src);
+  ++generation_;
 }
 
 }  // namespace sot

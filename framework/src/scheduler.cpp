@@ -53,6 +53,7 @@ void Scheduler::compile() {
   }
   periodic_.swap(periodic);
   marks_.clear();
+  generation_ = pool_.generation();
   fault_[0] = '\0';
 }
 
@@ -69,6 +70,10 @@ void Scheduler::setFault(const SignalBase* signal, const Entity* entity,
 }
 
 bool Scheduler::tick(Time t, double period) noexcept {
+  if (generation_ != pool_.generation()) {
+    std::snprintf(fault_.data(), fault_.size(), "the graph changed since compile()");
+    return false;
+  }
   const SignalBase* signal = nullptr;
   const Entity* entity = nullptr;
   try {

@@ -93,7 +93,26 @@ TEST(Scheduler, FailedCompileKeepsThePreviousSchedule) {
   sched.addSignal(m.y);
   EXPECT_THROW(sched.compile(), Error);
   EXPECT_EQ(sched.schedule(), before);
+  EXPECT_FALSE(sched.tick(0, 0.001));  // the pool changed: the old schedule is stale
+  m.x.setConstant(2.0);
+  sched.compile();
   EXPECT_TRUE(sched.tick(0, 0.001));
+  EXPECT_EQ(m.y.value(), 3.0);
+}
+
+TEST(Scheduler, RefusesToTickAStaleSchedule) {
+  Pool pool;
+  auto& c = add(pool, std::make_unique<test::Clock>("c"));
+  Scheduler sched(pool);
+  sched.addSignal(c.value);
+  sched.compile();
+  EXPECT_TRUE(sched.tick(0, 0.001));
+  sched.removeSignal(c.value);
+  pool.remove("c");
+  EXPECT_FALSE(sched.tick(1, 0.001));
+  EXPECT_STREQ(sched.fault(), "the graph changed since compile()");
+  sched.compile();
+  EXPECT_TRUE(sched.tick(1, 0.001));
 }
 
 TEST(Scheduler, ComponentErrorLatchesAFaultNamingTheSignal) {

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <cstdint>
 #include <map>
 #include <memory>
 #include <string>
@@ -34,6 +35,10 @@ class Pool {
   /// Plugs output `from` into input `to`, both as "entity.signal".
   void plug(const std::string& from, const std::string& to);
 
+  /// Incremented by every change made through the pool (add, remove, clear, plug), so that a
+  /// compiled schedule can tell it is stale.
+  std::uint64_t generation() const { return generation_; }
+
   /// In creation order.
   const std::vector<Entity*>& entities() const { return order_; }
   std::size_t size() const { return order_.size(); }
@@ -44,6 +49,7 @@ class Pool {
  private:
   std::map<std::string, std::unique_ptr<Entity>> byName_;
   std::vector<Entity*> order_;
+  std::uint64_t generation_ = 0;
 };
 
 }  // namespace sot

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <array>
+#include <cstdint>
 #include <string>
 #include <unordered_set>
 #include <vector>
@@ -26,8 +27,9 @@ class Scheduler {
   /// Call again after any change of the graph's topology.
   void compile();
 
-  /// Computes tick t. Returns false after a component threw: the tick stopped there and
-  /// fault() names the entity and the message.
+  /// Computes tick t. Returns false after a component threw (the tick stopped there and
+  /// fault() names the signal or entity and the message), or when entities were added, removed
+  /// or plugged through the pool since compile() (nothing is computed: call compile()).
   bool tick(Time t, double period) noexcept;
 
   const std::vector<SignalBase*>& schedule() const { return order_; }
@@ -43,6 +45,7 @@ class Scheduler {
   std::vector<SignalBase*> order_;
   std::unordered_set<const SignalBase*> marks_;
   std::vector<Entity*> periodic_;
+  std::uint64_t generation_ = 0;
   std::array<char, 512> fault_{};
 };
 
