@@ -18,4 +18,6 @@ target_include_directories(sot_framework PUBLIC $<BUILD_INTERFACE:${CMAKE_CURREN
 target_link_libraries(sot_framework PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json
                                            Threads::Threads ${CMAKE_DL_LIBS}
                                     PRIVATE sot_warnings)
+# Calls inside the library need not go through the PLT: the tick path is made of them.
+target_compile_options(sot_framework PRIVATE -fno-semantic-interposition)
 target_compile_definitions(sot_framework PRIVATE SOT_DEFAULT_PLUGIN_DIR="${SOT_PLUGIN_OUTPUT_DIR}")

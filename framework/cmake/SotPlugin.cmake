@@ -11,6 +11,8 @@ function(sot_add_plugin NAME)
   add_library(${objects} STATIC ${ARG_SOURCES})
   target_link_libraries(${objects} PUBLIC sot_framework ${ARG_LINK} PRIVATE sot_warnings)
   target_include_directories(${objects} PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+  # Its objects also go into the shared module.
+  set_target_properties(${objects} PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
   set(entry ${CMAKE_CURRENT_BINARY_DIR}/sot_${NAME}_entry.cpp)
   file(WRITE ${entry}.in "#include <sot/plugin.hpp>\nSOT_PLUGIN_EXPORT(${NAME})\n")

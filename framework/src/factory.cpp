@@ -32,6 +32,10 @@ std::unique_ptr<Entity> Factory::create(const std::string& type, const std::stri
   } catch (const std::exception& e) {
     throw Error(ErrorCode::Internal, "creating " + type + " '" + name + "': " + e.what());
   }
+  if (!entity) {
+    throw Error(ErrorCode::Internal,
+                "creating " + type + " '" + name + "': the type's creator returned nothing");
+  }
   entity->type_ = type;
   if (entity->doc_.empty()) entity->doc_ = it->second.entry.doc;
   return entity;

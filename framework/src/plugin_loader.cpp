@@ -4,6 +4,7 @@
 #include <sys/stat.h>
 
 #include <cstdlib>
+#include <cstring>
 
 #include "sot/error.hpp"
 #include "sot/plugin.hpp"
@@ -105,8 +106,12 @@ const SotPluginEntry* PluginLoader::entryOf(void* handle, const std::string& fil
                      "), framework has ABI " + std::to_string(kPluginAbiVersion) +
                      " (compiler ABI " + std::to_string(__GXX_ABI_VERSION) + "); rebuild it");
   }
-  if (entry->name == nullptr || entry->registerFn == nullptr) {
+  if (entry->name == nullptr || entry->registerFn == nullptr || entry->build == nullptr) {
     refuse(file, "its entry point returned an incomplete description");
+  }
+  if (std::strcmp(entry->build, SOT_BUILD_FINGERPRINT) != 0) {
+    refuse(file, std::string("build mismatch: plugin built with '") + entry->build +
+                     "', framework with '" SOT_BUILD_FINGERPRINT "'; rebuild it");
   }
   return entry;
 }
@@ -116,6 +121,7 @@ std::string PluginLoader::load(const std::string& plugin) {
     if (l.name == plugin) return l.name;
   }
   std::string file = find(plugin);
+  if (file.empty() && plugin.find('/') != std::string::npos) refuse(plugin, "no such file");
   if (file.empty()) {
     std::string where;
     for (const std::string& dir : path_) where += (where.empty() ? "" : ":") + dir;

@@ -8,11 +8,21 @@
 namespace sot {
 
 void Scheduler::addSignal(SignalBase& s) {
-  if (std::find(extra_.begin(), extra_.end(), &s) == extra_.end()) extra_.push_back(&s);
+  if (s.entity() == nullptr || pool_.find(s.entity()->name()) != s.entity()) {
+    throw Error(ErrorCode::NotFound, "signal " + s.fullName() + " is not in the pool");
+  }
+  addSignal(s.fullName());
 }
 
-void Scheduler::removeSignal(SignalBase& s) {
-  extra_.erase(std::remove(extra_.begin(), extra_.end(), &s), extra_.end());
+void Scheduler::addSignal(const std::string& path) {
+  pool_.signal(path);
+  if (std::find(extra_.begin(), extra_.end(), path) == extra_.end()) extra_.push_back(path);
+}
+
+void Scheduler::removeSignal(SignalBase& s) { removeSignal(s.fullName()); }
+
+void Scheduler::removeSignal(const std::string& path) {
+  extra_.erase(std::remove(extra_.begin(), extra_.end(), path), extra_.end());
 }
 
 void Scheduler::visit(SignalBase* s, std::vector<SignalBase*>& path) {
@@ -28,9 +38,9 @@ void Scheduler::visit(SignalBase* s, std::vector<SignalBase*>& path) {
                   "signal " + s->fullName() + " is not plugged and has no value (" + chain + ")");
     }
     if (s->source() != nullptr) visit(s->source(), path);
-  } else {
+  } else if (s->status() == SignalStatus::Computed) {
     for (SignalBase* dep : s->dependencies()) visit(dep, path);
-    if (s->hasFunction()) order_.push_back(s);
+    order_.push_back(s);
   }
   path.pop_back();
 }
@@ -46,7 +56,13 @@ void Scheduler::compile() {
       for (SignalBase* s : e->tickSignals()) visit(s, path);
       if (e->isPeriodic()) periodic.push_back(e);
     }
-    for (SignalBase* s : extra_) visit(s, path);
+    // Signals of deleted entities leave the schedule with them.
+    for (const std::string& name : extra_) {
+      std::size_t dot = name.find('.');
+      Entity* e = pool_.find(name.substr(0, dot));
+      SignalBase* s = e ? e->findSignal(name.substr(dot + 1)) : nullptr;
+      if (s != nullptr) visit(s, path);
+    }
   } catch (...) {
     order_.swap(order);
     throw;
@@ -54,6 +70,11 @@ void Scheduler::compile() {
   periodic_.swap(periodic);
   marks_.clear();
   generation_ = pool_.generation();
+  clearFault();
+}
+
+void Scheduler::clearFault() {
+  faulted_ = false;
   fault_[0] = '\0';
 }
 
@@ -70,6 +91,7 @@ void Scheduler::setFault(const SignalBase* signal, const Entity* entity,
 }
 
 bool Scheduler::tick(Time t, double period) noexcept {
+  if (faulted_) return false;
   if (generation_ != pool_.generation()) {
     std::snprintf(fault_.data(), fault_.size(), "the graph changed since compile()");
     return false;

@@ -1,6 +1,7 @@
 #include "sot/signal.hpp"
 
 #include <algorithm>
+#include <unordered_set>
 
 #include "sot/entity.hpp"
 #include "sot/error.hpp"
@@ -9,6 +10,7 @@ namespace sot {
 
 namespace detail {
 bool g_caching = true;
+std::atomic<std::uint64_t> g_epoch{0};
 
 void throwNotPlugged(const SignalBase& s) {
   throw Error(ErrorCode::NotPlugged, "signal " + s.fullName() + " is not plugged and has no value");
@@ -16,12 +18,11 @@ void throwNotPlugged(const SignalBase& s) {
 
 void checkReadable(const SignalBase& s) {
   std::vector<const SignalBase*> stack{&s};
-  std::vector<const SignalBase*> visited;
+  std::unordered_set<const SignalBase*> visited;
   while (!stack.empty()) {
     const SignalBase* node = stack.back();
     stack.pop_back();
-    if (std::find(visited.begin(), visited.end(), node) != visited.end()) continue;
-    visited.push_back(node);
+    if (!visited.insert(node).second) continue;
     if (node->direction() == Direction::In) {
       if (node->status() == SignalStatus::Unplugged) throwNotPlugged(*node);
       if (node->source() != nullptr) stack.push_back(node->source());
@@ -47,6 +48,8 @@ const char* statusName(SignalStatus s) {
       return "computed";
     case SignalStatus::Constant:
       return "constant";
+    case SignalStatus::Stored:
+      return "stored";
     case SignalStatus::Plugged:
       return "plugged";
     case SignalStatus::Unplugged:
@@ -67,6 +70,7 @@ SignalBase::~SignalBase() {
     consumer->source_ = nullptr;
     ++consumer->version_;
   }
+  detail::g_epoch.fetch_add(1, std::memory_order_relaxed);
   if (entity_ != nullptr) entity_->removeSignal(*this);
 }
 
@@ -76,7 +80,8 @@ std::string SignalBase::fullName() const {
 
 SignalStatus SignalBase::status() const {
   if (direction_ == Direction::Out) {
-    return hasCallback_ ? SignalStatus::Computed : SignalStatus::Constant;
+    if (hasCallback_) return SignalStatus::Computed;
+    return hasFunction_ ? SignalStatus::Constant : SignalStatus::Stored;
   }
   if (source_ != nullptr) return SignalStatus::Plugged;
   return hasConstant_ ? SignalStatus::Constant : SignalStatus::Unplugged;
@@ -105,6 +110,11 @@ void SignalBase::setDependencies(std::initializer_list<SignalBase*> deps, Recomp
       throw Error(ErrorCode::InvalidArgument,
                   "signal " + fullName() + ": invalid dependency (null or itself)");
     }
+    // A signal of another entity could be deleted under us: reach it through a plugged input.
+    if (d->entity_ != entity_) {
+      throw Error(ErrorCode::InvalidArgument, "signal " + fullName() + " cannot depend on " +
+                                                  d->fullName() + ", a signal of another entity");
+    }
     deps_.push_back({d, nullptr, 0});
   }
   policy_ = policy;
@@ -115,6 +125,7 @@ void SignalBase::setFunctionActive(bool active) {
   hasCallback_ = active && hasFunction_;
   checked_ = kNever;
   if (active) time_ = kNever;
+  detail::g_epoch.fetch_add(1, std::memory_order_relaxed);
 }
 
 void SignalBase::restoreCallback() {
@@ -124,10 +135,8 @@ void SignalBase::restoreCallback() {
   }
 }
 
-bool SignalBase::needsRecompute(Time t) const {
-  if (time_ == kNever) return true;
-  if (t < time_ + period_) return false;
-  if (policy_ == Recompute::EveryTick) return true;
+bool SignalBase::needsRecompute() const {
+  if (time_ == kNever || policy_ == Recompute::EveryTick) return true;
   for (const Dependency& d : deps_) {
     const SignalBase* node = d.signal->resolve();
     if (node != d.seenNode || node->version_ != d.seenVersion) return true;
@@ -137,10 +146,9 @@ bool SignalBase::needsRecompute(Time t) const {
 
 bool SignalBase::isOutdated(Time t) const {
   if (!hasCallback_) return false;
-  if (!detail::g_caching) return true;
-  if (t <= checked_) return false;
-  if (time_ != kNever && t < time_ + period_) return false;
-  if (needsRecompute(t)) return true;
+  if (!detail::g_caching) return period_ == 1 || !withinPeriod(t);
+  if (withinPeriod(t)) return false;
+  if (needsRecompute()) return true;
   for (const Dependency& d : deps_) {
     if (d.signal->resolve()->isOutdated(t)) return true;
   }
@@ -153,32 +161,36 @@ void SignalBase::recompute(Time t) {
     d.seenNode = d.signal->resolve();
     d.seenVersion = d.seenNode->version_;
   }
-  markChanged(t);
+  time_ = t;
+  ++version_;
 }
 
 void SignalBase::refreshSlow(Time t) {
   if (!detail::g_caching) {
-    recompute(t);
+    // Every read recomputes; a period is part of the semantics, not a cache, and still holds.
+    if (period_ == 1 || !withinPeriod(t)) recompute(t);
     return;
   }
   checked_ = t;
-  if (time_ != kNever && t < time_ + period_) return;
+  checkedEpoch_ = detail::epoch();
+  if (withinPeriod(t)) return;  // with period 1: t <= s.t, not outdated
   for (const Dependency& d : deps_) {
     SignalBase* src = d.signal->source_ ? d.signal->source_ : d.signal;
     src->refresh(t);
   }
-  if (needsRecompute(t)) recompute(t);
+  if (needsRecompute()) recompute(t);
 }
 
 void SignalBase::updateSlow(Time t) {
   checked_ = t;
-  if (needsRecompute(t)) recompute(t);
+  checkedEpoch_ = detail::epoch();
+  if (!withinPeriod(t) && needsRecompute()) recompute(t);
 }
 
 void SignalBase::checkNoCycle(const SignalBase& from) const {
   // Walk upstream from `from`; reaching this input means the plug would close a loop.
   std::vector<std::pair<const SignalBase*, std::size_t>> stack{{&from, 0}};
-  std::vector<const SignalBase*> visited;
+  std::unordered_set<const SignalBase*> visited;
   while (!stack.empty()) {
     auto& [node, next] = stack.back();
     if (node == this) {
@@ -198,9 +210,7 @@ void SignalBase::checkNoCycle(const SignalBase& from) const {
       continue;
     }
     const SignalBase* up = ups[next++];
-    if (std::find(visited.begin(), visited.end(), up) != visited.end()) continue;
-    visited.push_back(up);
-    stack.push_back({up, 0});
+    if (visited.insert(up).second) stack.push_back({up, 0});
   }
 }
 
@@ -222,6 +232,7 @@ void SignalBase::plug(SignalBase& from) {
   detachFromSource();
   source_ = &from;
   from.consumers_.push_back(this);
+  detail::g_epoch.fetch_add(1, std::memory_order_relaxed);
 }
 
 void SignalBase::unplug() { detachFromSource(); }
@@ -232,6 +243,7 @@ void SignalBase::detachFromSource() {
   list.erase(std::remove(list.begin(), list.end(), this), list.end());
   source_ = nullptr;
   ++version_;
+  detail::g_epoch.fetch_add(1, std::memory_order_relaxed);
 }
 
 }  // namespace sot

@@ -45,6 +45,14 @@ std::string shapeText(const Shape& s) {
 
 }  // namespace
 
+int ValueTraits<int>::from(const Value& v) {
+  std::int64_t i = v.asInt();
+  if (i < INT32_MIN || i > INT32_MAX) {
+    throw Error(ErrorCode::InvalidArgument, "integer " + std::to_string(i) + " is out of range");
+  }
+  return static_cast<int>(i);
+}
+
 const char* typeName(ValueType type) { return kTypeNames[static_cast<int>(type)]; }
 
 ValueType typeFromName(std::string_view name) {
@@ -138,6 +146,13 @@ void checkValue(const Value& value, ValueType type, const Shape& shape, std::str
     throw Error(ErrorCode::InvalidArgument, prefix + "expected a vector of size " +
                                                 std::to_string(shape.rows) + ", got size " +
                                                 std::to_string(value.asVector().size()));
+  }
+  if (type == ValueType::Homogeneous) {
+    const Homogeneous& h = value.asHomogeneous();
+    if (h(3, 0) != 0 || h(3, 1) != 0 || h(3, 2) != 0 || h(3, 3) != 1) {
+      throw Error(ErrorCode::InvalidArgument,
+                  prefix + "the last row of a homogeneous matrix must be [0, 0, 0, 1]");
+    }
   }
   if (type == ValueType::Matrix) {
     const Matrix& m = value.asMatrix();

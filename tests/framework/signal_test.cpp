@@ -89,6 +89,41 @@ TEST(Signal, NotOutdatedAtItsOwnTimeEvenIfAnInputChanged) {
   EXPECT_EQ(e.y(5), 6.0);
 }
 
+TEST(Signal, AChangeAfterAReadAtTheSameTimeIsSeenIfTheSignalIsOlder) {
+  // The seed's rule compares t with the last recomputation, not the last read.
+  Offset e("e");
+  e.x.setConstant(1.0);
+  EXPECT_EQ(e.y(4), 2.0);
+  EXPECT_EQ(e.y(6), 2.0);  // read, not recomputed: e.y.t stays 4
+  EXPECT_EQ(e.y.time(), 4);
+  e.x.setConstant(5.0);
+  EXPECT_TRUE(e.y.isOutdated(6));
+  EXPECT_EQ(e.y(6), 6.0);
+  EXPECT_EQ(e.computations, 2);
+}
+
+TEST(Signal, DependenciesMustBelongToTheSameEntity) {
+  Offset a("a");
+  Offset b("b");
+  try {
+    Output<double> bad(&b, "bad", [](double& v, Time) { v = 0; }, {&a.y});
+    FAIL();
+  } catch (const Error& e) {
+    EXPECT_STREQ(e.what(), "signal b.bad cannot depend on a.y, a signal of another entity");
+  }
+}
+
+TEST(Signal, StoredOutputsAreWrittenByTheirEntity) {
+  Output<double> stored(nullptr, "s");
+  EXPECT_EQ(stored.status(), SignalStatus::Stored);
+  stored.write(3.0, 7);
+  EXPECT_EQ(stored.time(), 7);
+  EXPECT_EQ(stored.value(), 3.0);
+  stored.setValue(Value(4.0));
+  EXPECT_EQ(stored.status(), SignalStatus::Stored);
+  EXPECT_EQ(stored.value(), 4.0);
+}
+
 TEST(Signal, PeriodLimitsRecomputation) {
   Clock c("c");
   Offset e("e");

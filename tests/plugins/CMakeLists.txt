@@ -30,6 +30,7 @@ broken_plugin(null_entry null_entry.cpp)
 broken_plugin(entry_throws entry_throws.cpp)
 broken_plugin(abi_version abi_version.cpp)
 broken_plugin(compiler_abi compiler_abi.cpp)
+broken_plugin(build_fingerprint build_fingerprint.cpp)
 broken_plugin(duplicate_type duplicate_type.cpp)
 broken_plugin(type_twice type_twice.cpp)
 broken_plugin(throws throws.cpp)
@@ -50,6 +51,7 @@ target_compile_definitions(plugin_loader_test PRIVATE
   SOT_TEST_ENTRY_THROWS="$<TARGET_FILE:plugin_test_entry_throws>"
   SOT_TEST_ABI_VERSION="$<TARGET_FILE:plugin_test_abi_version>"
   SOT_TEST_COMPILER_ABI="$<TARGET_FILE:plugin_test_compiler_abi>"
+  SOT_TEST_BUILD_FINGERPRINT="$<TARGET_FILE:plugin_test_build_fingerprint>"
   SOT_TEST_DUPLICATE_TYPE="$<TARGET_FILE:plugin_test_duplicate_type>"
   SOT_TEST_TYPE_TWICE="$<TARGET_FILE:plugin_test_type_twice>"
   SOT_TEST_THROWS="$<TARGET_FILE:plugin_test_throws>"

@@ -125,6 +125,12 @@ TEST_F(PluginLoaderTest, RefusesAPluginBuiltForAnotherAbiVersion) {
                  "framework has ABI " + std::to_string(sot::kPluginAbiVersion), "rebuild"});
 }
 
+TEST_F(PluginLoaderTest, RefusesAPluginBuiltWithOtherLayoutSettings) {
+  expectRefused(SOT_TEST_BUILD_FINGERPRINT,
+                {SOT_TEST_BUILD_FINGERPRINT, "build mismatch", "eigen-align=64",
+                 "framework with '" SOT_BUILD_FINGERPRINT "'", "rebuild"});
+}
+
 TEST_F(PluginLoaderTest, RefusesAPluginBuiltWithAnotherCompilerAbi) {
   expectRefused(SOT_TEST_COMPILER_ABI,
                 {SOT_TEST_COMPILER_ABI, "ABI mismatch",

@@ -47,14 +47,15 @@ int run() {
   scheduler.compile();
   std::printf("gain: %s\n", sot::toString(sot::Value(sot::Vector(gain.transpose()))).c_str());
   std::printf("%8s %10s %10s %10s %10s\n", "time", "x", "theta", "dx", "dtheta");
-  for (sot::Time t = 0; t <= kTicks; ++t) {
+  // Tick t integrates from t * period to (t + 1) * period.
+  for (sot::Time t = 0; t < kTicks; ++t) {
     if (!scheduler.tick(t, kPeriod)) {
       std::fprintf(stderr, "tick %lld failed: %s\n", static_cast<long long>(t), scheduler.fault());
       return 1;
     }
-    if (t % 500 == 0) {
+    if ((t + 1) % 500 == 0) {
       const sot::Vector s = a.signal("state").peek().asVector();
-      std::printf("%8.3f %10.5f %10.5f %10.5f %10.5f\n", t * kPeriod, s(0), s(1), s(2), s(3));
+      std::printf("%8.3f %10.5f %10.5f %10.5f %10.5f\n", (t + 1) * kPeriod, s(0), s(1), s(2), s(3));
     }
   }
   const sot::Vector s = a.signal("state").peek().asVector();

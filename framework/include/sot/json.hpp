@@ -6,8 +6,9 @@
 #include "sot/entity.hpp"
 #include "sot/value.hpp"
 
-// JSON conversions of the protocol (docs/protocol.md). Only the forward declarations of
-// nlohmann::json are seen here; the translation units that build JSON include the full header.
+// JSON conversions of the outside contract (values, introspection, graph). Only the forward
+// declarations of nlohmann::json are seen here; the translation units that build JSON include
+// the full header.
 
 namespace sot {
 

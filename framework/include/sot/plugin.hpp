@@ -50,13 +50,24 @@ void commitRegistrations(Factory& factory, PluginRegistrar& registrar);
 
 }  // namespace sot
 
+#define SOT_STRINGIFY_(x) #x
+#define SOT_STRINGIFY(x) SOT_STRINGIFY_(x)
+/// Build settings that change the layout of the framework's classes without changing the
+/// compiler ABI: libstdc++'s string ABI, the Eigen version and its alignment (-march changes it).
+#define SOT_BUILD_FINGERPRINT \
+  "cxx11-abi=" SOT_STRINGIFY(_GLIBCXX_USE_CXX11_ABI) " eigen=" SOT_STRINGIFY(              \
+      EIGEN_WORLD_VERSION) "." SOT_STRINGIFY(EIGEN_MAJOR_VERSION) "." SOT_STRINGIFY(         \
+      EIGEN_MINOR_VERSION) " eigen-align=" SOT_STRINGIFY(EIGEN_MAX_STATIC_ALIGN_BYTES)
+
 extern "C" {
-/// The versioned entry point a plugin exports (see SOT_PLUGIN below).
+/// The versioned entry point a plugin exports (see SOT_PLUGIN below). abiVersion comes first
+/// and stays first: the loader reads it before anything else.
 struct SotPluginEntry {
   std::uint32_t abiVersion;
   std::uint32_t compilerAbi;
   const char* name;
   sot::PluginRegisterFn registerFn;
+  const char* build;  ///< SOT_BUILD_FINGERPRINT as the plugin saw it
 };
 }
 
@@ -76,6 +87,6 @@ struct SotPluginEntry {
   SOT_PLUGIN_DECLARE(NAME);                                                                       \
   extern "C" __attribute__((visibility("default"))) const SotPluginEntry* sot_plugin_entry_v1() { \
     static const SotPluginEntry entry{::sot::kPluginAbiVersion, __GXX_ABI_VERSION, #NAME,         \
-                                      &sot_plugin_register_##NAME};                               \
+                                      &sot_plugin_register_##NAME, SOT_BUILD_FINGERPRINT};        \
     return &entry;                                                                                \
   }

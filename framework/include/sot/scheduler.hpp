@@ -18,19 +18,26 @@ class Scheduler {
  public:
   explicit Scheduler(Pool& pool) : pool_(pool) {}
 
-  /// Also evaluate this signal at every tick (upstream's device.before.addSignal).
+  /// Also evaluate this signal of the pool at every tick (upstream's device.before.addSignal).
+  /// Kept by name: deleting its entity drops it at the next compile(). Throws sot::Error if
+  /// the signal is not in the pool.
   void addSignal(SignalBase& s);
+  void addSignal(const std::string& path);
   void removeSignal(SignalBase& s);
+  void removeSignal(const std::string& path);
 
   /// Builds the schedule. Throws sot::Error (NotPlugged) naming an input that a scheduled
   /// signal needs and that has neither plug nor constant, with the chain that needs it.
   /// Call again after any change of the graph's topology.
   void compile();
 
-  /// Computes tick t. Returns false after a component threw (the tick stopped there and
-  /// fault() names the signal or entity and the message), or when entities were added, removed
-  /// or plugged through the pool since compile() (nothing is computed: call compile()).
+  /// Computes tick t. Returns false when a component threw: the tick stopped there, fault()
+  /// names the signal or entity and the message, and the fault stays latched (later ticks
+  /// compute nothing) until clearFault() or compile(). Also false, computing nothing, when
+  /// entities were added, removed or plugged through the pool since compile().
   bool tick(Time t, double period) noexcept;
+  bool faulted() const { return faulted_; }
+  void clearFault();
 
   const std::vector<SignalBase*>& schedule() const { return order_; }
   const std::vector<Entity*>& periodicEntities() const { return periodic_; }
@@ -41,11 +48,12 @@ class Scheduler {
   void setFault(const SignalBase* signal, const Entity* entity, const char* what) noexcept;
 
   Pool& pool_;
-  std::vector<SignalBase*> extra_;
+  std::vector<std::string> extra_;
   std::vector<SignalBase*> order_;
   std::unordered_set<const SignalBase*> marks_;
   std::vector<Entity*> periodic_;
   std::uint64_t generation_ = 0;
+  bool faulted_ = false;
   std::array<char, 512> fault_{};
 };
 

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <atomic>
 #include <cstdint>
 #include <functional>
 #include <initializer_list>
@@ -21,10 +22,11 @@ constexpr Time kNever = std::numeric_limits<Time>::min();
 
 enum class Direction { In, Out };
 
-/// computed: an output with an active callback; constant: an output set to a constant (or written
-/// by its entity), or an input set to a constant; plugged: an input read from an output;
-/// unplugged: an input with neither.
-enum class SignalStatus { Computed, Constant, Plugged, Unplugged };
+/// computed: an output with an active callback; constant: an output whose callback was replaced
+/// by a constant, or an input set to a constant; stored: an output without callback that its
+/// entity writes (a state); plugged: an input read from an output; unplugged: an input with
+/// neither plug nor constant.
+enum class SignalStatus { Computed, Constant, Stored, Plugged, Unplugged };
 
 const char* directionName(Direction d);
 const char* statusName(SignalStatus s);
@@ -42,7 +44,11 @@ bool cachingEnabled();
 
 namespace detail {
 extern bool g_caching;
-}
+/// Counts changes made from outside evaluation (constants, writes, plugs). A signal found up to
+/// date at time t stays so until the next change: reads at the same time skip the walk.
+extern std::atomic<std::uint64_t> g_epoch;
+inline std::uint64_t epoch() { return g_epoch.load(std::memory_order_relaxed); }
+}  // namespace detail
 
 /// Untyped part of a signal: identity, time stamps, plugs and dependencies.
 class SignalBase {
@@ -79,12 +85,14 @@ class SignalBase {
 
   /// Brings the signal up to date for time t (recomputes it and what it depends on if outdated).
   void refresh(Time t) {
-    if (hasCallback_ && (t > checked_ || !detail::g_caching)) refreshSlow(t);
+    if (hasCallback_ && (t != checked_ || checkedEpoch_ != detail::epoch() || !detail::g_caching)) {
+      refreshSlow(t);
+    }
   }
   /// Like refresh(t), but assumes every dependency is already up to date for t (the scheduler
   /// calls signals in dependency order).
   void update(Time t) {
-    if (hasCallback_ && t > checked_) updateSlow(t);
+    if (hasCallback_ && (t != checked_ || checkedEpoch_ != detail::epoch())) updateSlow(t);
   }
   /// True when a read at time t would recompute this signal.
   bool isOutdated(Time t) const;
@@ -108,9 +116,11 @@ class SignalBase {
 
   const SignalBase* resolve() const { return source_ ? source_ : this; }
   void setDependencies(std::initializer_list<SignalBase*> deps, Recompute policy);
+  /// A change made from outside evaluation (constant, write, plug).
   void markChanged(Time t) {
     time_ = t;
     ++version_;
+    detail::g_epoch.fetch_add(1, std::memory_order_relaxed);
   }
   void setFunctionActive(bool active);
   virtual void compute(Time t) = 0;
@@ -126,13 +136,15 @@ class SignalBase {
 
   void refreshSlow(Time t);
   void updateSlow(Time t);
-  bool needsRecompute(Time t) const;
+  bool withinPeriod(Time t) const { return time_ != kNever && t < time_ + period_; }
+  bool needsRecompute() const;
   void recompute(Time t);
   void checkNoCycle(const SignalBase& from) const;
   void detachFromSource();
 
   Time time_ = kNever;
   Time checked_ = kNever;
+  std::uint64_t checkedEpoch_ = 0;
   std::uint64_t version_ = 0;
   bool hasCallback_ = false;
   bool hasFunction_ = false;

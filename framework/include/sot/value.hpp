@@ -97,7 +97,7 @@ struct ValueTraits<std::int64_t> {
 template <>
 struct ValueTraits<int> {
   static constexpr ValueType type = ValueType::Int;
-  static int from(const Value& v) { return static_cast<int>(v.asInt()); }
+  static int from(const Value& v);
 };
 template <>
 struct ValueTraits<double> {

@@ -38,7 +38,7 @@ TEST_F(Tutorial, TheSeedSessionListings) {
   EXPECT_EQ(ip_->displaySignals(),
             "--- <IP> signal list:\n"
             "|-- in(double) force [constant]\n"
-            "`-- out(vector) state [constant]\n");
+            "`-- out(vector) state [stored]\n");
   EXPECT_EQ(ip_->help(),
             "Classical inverted pendulum dynamic model\n"
             "List of commands:\n"
