@@ -38,7 +38,8 @@ void Scheduler::visit(SignalBase* s, std::vector<SignalBase*>& path) {
                   "signal " + s->fullName() + " is not plugged and has no value (" + chain + ")");
     }
     if (s->source() != nullptr) visit(s->source(), path);
-  } else if (s->status() == SignalStatus::Computed) {
+  } else if (s->hasFunction()) {
+    // Outputs set constant stay listed (update() skips them): restoreCallback needs no compile.
     for (SignalBase* dep : s->dependencies()) visit(dep, path);
     order_.push_back(s);
   }
