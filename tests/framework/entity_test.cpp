@@ -8,6 +8,8 @@
 namespace sot {
 namespace {
 
+using test::errorOf;
+
 class Calculator : public Entity {
  public:
   explicit Calculator(const std::string& name) : Entity(name) {
@@ -26,15 +28,6 @@ class Calculator : public Entity {
   Output<double> out{this, "out", [this](double& v, Time t) { v = 2 * in(t); }, {&in}};
   int resets = 0;
 };
-
-std::string errorOf(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const Error& e) {
-    return e.what();
-  }
-  return "no error";
-}
 
 TEST(Command, TypedCallReturnsTypedResult) {
   Calculator c("calc");

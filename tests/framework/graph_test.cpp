@@ -11,11 +11,16 @@
 namespace sot {
 namespace {
 
-TEST(Graph, EdgesListEveryPlug) {
-  Pool pool;
+/// clock.value -> left.x
+void clockToLeft(Pool& pool) {
   auto& c = static_cast<test::Clock&>(pool.add(std::make_unique<test::Clock>("clock")));
   auto& l = static_cast<test::Offset&>(pool.add(std::make_unique<test::Offset>("left")));
   l.x.plug(c.value);
+}
+
+TEST(Graph, EdgesListEveryPlug) {
+  Pool pool;
+  clockToLeft(pool);
   std::vector<GraphEdge> edges = graphEdges(pool);
   ASSERT_EQ(edges.size(), 1u);
   EXPECT_EQ(edges[0].from, "clock.value");
@@ -24,23 +29,18 @@ TEST(Graph, EdgesListEveryPlug) {
 
 TEST(Graph, DotHasNodesAndLabelledEdges) {
   Pool pool;
-  auto& c = static_cast<test::Clock&>(pool.add(std::make_unique<test::Clock>("clock")));
-  auto& l = static_cast<test::Offset&>(pool.add(std::make_unique<test::Offset>("left")));
-  l.x.plug(c.value);
+  clockToLeft(pool);
   std::string dot = graphToDot(pool);
   EXPECT_NE(dot.find("\"clock\" [label=\"clock\\nClock\"];"), std::string::npos) << dot;
   EXPECT_NE(dot.find("\"clock\" -> \"left\" [label=\"value -> x\"];"), std::string::npos) << dot;
 }
 
 TEST(Graph, GraphvizAcceptsTheDot) {
-  // Entity names are restricted by the pool, but the exporter must escape anyway.
   Pool pool;
-  auto& c = static_cast<test::Clock&>(pool.add(std::make_unique<test::Clock>("clock")));
-  auto& l = static_cast<test::Offset&>(pool.add(std::make_unique<test::Offset>("left")));
-  auto& s = static_cast<test::Sum&>(pool.add(std::make_unique<test::Sum>("sum")));
-  l.x.plug(c.value);
-  s.a.plug(l.y);
-  s.b.plug(c.value);
+  clockToLeft(pool);
+  pool.add(std::make_unique<test::Sum>("sum"));
+  pool.plug("left.y", "sum.a");
+  pool.plug("clock.value", "sum.b");
   const std::string file = ::testing::TempDir() + "sot_graph_test.dot";
   std::ofstream(file) << graphToDot(pool);
   const std::string command = std::string(SOT_DOT_EXECUTABLE) + " -Tcanon " + file + " 2>&1";
@@ -57,9 +57,7 @@ TEST(Graph, GraphvizAcceptsTheDot) {
 
 TEST(Graph, JsonExport) {
   Pool pool;
-  auto& c = static_cast<test::Clock&>(pool.add(std::make_unique<test::Clock>("clock")));
-  auto& l = static_cast<test::Offset&>(pool.add(std::make_unique<test::Offset>("left")));
-  l.x.plug(c.value);
+  clockToLeft(pool);
   nlohmann::json j = graphToJson(pool);
   EXPECT_EQ(j, nlohmann::json::parse(R"({
     "entities": [{"name": "clock", "type": "Clock"}, {"name": "left", "type": "Offset"}],

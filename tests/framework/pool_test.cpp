@@ -8,14 +8,7 @@
 namespace sot {
 namespace {
 
-std::string errorOf(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const Error& e) {
-    return e.what();
-  }
-  return "no error";
-}
+using test::errorOf;
 
 Factory testFactory() {
   Factory f;

@@ -1,8 +1,21 @@
 #pragma once
 
+#include <functional>
 #include <sot/entity.hpp>
+#include <sot/error.hpp>
+#include <string>
 
 namespace sot::test {
+
+/// The message of the sot::Error that f throws, or "no error".
+inline std::string errorOf(const std::function<void()>& f) {
+  try {
+    f();
+  } catch (const Error& e) {
+    return e.what();
+  }
+  return "no error";
+}
 
 /// y = x + offset, counting its computations.
 class Offset : public Entity {
