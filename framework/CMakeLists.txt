@@ -5,6 +5,7 @@ add_library(sot_framework SHARED
   src/factory.cpp
   src/graph.cpp
   src/json.cpp
+  src/json_document.cpp
   src/log.cpp
   src/plugin.cpp
   src/plugin_loader.cpp

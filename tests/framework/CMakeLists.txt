@@ -2,6 +2,7 @@ sot_add_test(framework_test SOURCES
   caching_test.cpp
   entity_test.cpp
   graph_test.cpp
+  json_document_test.cpp
   json_test.cpp
   log_test.cpp
   pool_test.cpp
