@@ -28,6 +28,7 @@ target_compile_options(sot_warnings INTERFACE -Wall -Wextra -Wpedantic
 
 add_subdirectory(framework)
 add_subdirectory(components)
+add_subdirectory(web)
 
 if(SOT_BUILD_TESTS)
   enable_testing()

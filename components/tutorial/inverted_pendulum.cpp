@@ -22,6 +22,36 @@ InvertedPendulum::InvertedPendulum(const std::string& name) : Entity(name) {
              [this](double v) { params_.length = positive("pendulum length", v); });
 }
 
+ParamSchema InvertedPendulum::paramSchema() {
+  const PendulumParameters d;
+  ParamSchema s;
+  s.add("cart_mass", ParamType::Double, "Mass of the cart, kg").byDefault(d.cartMass).above(0);
+  s.add("pendulum_mass", ParamType::Double, "Mass at the tip of the pole, kg")
+      .byDefault(d.pendulumMass)
+      .above(0);
+  s.add("length", ParamType::Double, "Length of the pole, m").byDefault(d.length).above(0);
+  s.add("state", ParamType::Vector, "Initial state (x m, theta rad, dx m/s, dtheta rad/s)")
+      .byDefault(Vector(Vector::Zero(4)))
+      .size(4);
+  return s;
+}
+
+void InvertedPendulum::configure(const Params& params) {
+  params_.cartMass = params.getDouble("cart_mass");
+  params_.pendulumMass = params.getDouble("pendulum_mass");
+  params_.length = params.getDouble("length");
+  state_.write(params.getVector("state"), kNever);
+}
+
+Params InvertedPendulum::currentParams() const {
+  Params p;
+  p.set("cart_mass", params_.cartMass);
+  p.set("pendulum_mass", params_.pendulumMass);
+  p.set("length", params_.length);
+  p.set("state", state_.value());
+  return p;
+}
+
 double InvertedPendulum::positive(const char* what, double value) {
   if (!(value > 0.0)) {
     throw Error(ErrorCode::InvalidArgument,

@@ -14,12 +14,20 @@ class InvertedPendulum : public Entity {
   static constexpr const char* kDoc = "Classical inverted pendulum dynamic model";
 
   explicit InvertedPendulum(const std::string& name);
+  static ParamSchema paramSchema();
+
+  /// The masses and length as set now, and the current state: reloading an export resumes
+  /// where the pendulum is.
+  Params currentParams() const override;
 
   void tick(const TickContext& ctx) override;
   /// Integrates over dt at the state's next time step (upstream's incr).
   void incr(double dt);
 
   const PendulumParameters& parameters() const { return params_; }
+
+ protected:
+  void configure(const Params& params) override;
 
  private:
   void integrate(double dt, Time t);

@@ -5,6 +5,7 @@
 
 SOT_PLUGIN(tutorial) {
   using namespace sot::tutorial;
-  registry.add<InvertedPendulum>("InvertedPendulum", InvertedPendulum::kDoc);
+  registry.add<InvertedPendulum>("InvertedPendulum", InvertedPendulum::kDoc,
+                                 InvertedPendulum::paramSchema());
   registry.add<FeedbackController>("FeedbackController", FeedbackController::kDoc);
 }

@@ -11,6 +11,11 @@ Entity::Entity(std::string name) : name_(std::move(name)) {}
 
 Entity::~Entity() = default;
 
+void Entity::applyParams(const Params& params) {
+  configure(params);
+  params_ = params;
+}
+
 void Entity::setDescription(std::string type, std::string doc) {
   type_ = std::move(type);
   doc_ = std::move(doc);

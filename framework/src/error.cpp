@@ -20,6 +20,10 @@ const char* errorCodeName(ErrorCode code) {
       return "plugin error";
     case ErrorCode::Internal:
       return "internal error";
+    case ErrorCode::InvalidDeployment:
+      return "invalid deployment";
+    case ErrorCode::Busy:
+      return "busy";
   }
   return "?";
 }

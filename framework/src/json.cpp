@@ -230,7 +230,10 @@ json graphToJson(const Pool& pool) {
 json factoryToJson(const Factory& factory) {
   json out = json::array();
   for (const FactoryEntry& e : factory.list()) {
-    out.push_back({{"type", e.type}, {"plugin", e.plugin}, {"doc", e.doc}});
+    out.push_back({{"type", e.type},
+                   {"plugin", e.plugin},
+                   {"doc", e.doc},
+                   {"params", toJsonSchema(e.params)}});
   }
   return out;
 }

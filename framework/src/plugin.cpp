@@ -6,9 +6,9 @@
 
 namespace sot {
 
-void PluginRegistrar::add(const std::string& type, const std::string& doc,
-                          Factory::Creator creator) {
-  pending_.push_back({type, doc, std::move(creator)});
+void PluginRegistrar::add(const std::string& type, const std::string& doc, Factory::Creator creator,
+                          ParamSchema params) {
+  pending_.push_back({type, doc, std::move(creator), std::move(params)});
 }
 
 void commitRegistrations(Factory& factory, PluginRegistrar& registrar) {
@@ -33,7 +33,7 @@ void commitRegistrations(Factory& factory, PluginRegistrar& registrar) {
     }
   }
   for (auto& p : registrar.pending_) {
-    factory.add(p.type, registrar.plugin(), p.doc, std::move(p.creator));
+    factory.add(p.type, registrar.plugin(), p.doc, std::move(p.creator), std::move(p.params));
   }
   registrar.pending_.clear();
 }

@@ -116,6 +116,14 @@ const SotPluginEntry* PluginLoader::entryOf(void* handle, const std::string& fil
   return entry;
 }
 
+void PluginLoader::addStatic(const std::string& name, PluginRegisterFn fn) {
+  for (const Loaded& l : loaded_) {
+    if (l.name == name) refuse(name, "a plugin named '" + name + "' is already loaded");
+  }
+  registerPlugin(factory_, name, fn);
+  loaded_.push_back({name, "(linked in)"});
+}
+
 std::string PluginLoader::load(const std::string& plugin) {
   for (const Loaded& l : loaded_) {
     if (l.name == plugin) return l.name;

@@ -1,10 +1,10 @@
 #!/usr/bin/env bash
-# Runs clang-tidy (checks in .clang-tidy) over the framework and component sources, using the
+# Runs clang-tidy (checks in .clang-tidy) over the framework, component and web sources, using the
 # build's compile_commands.json. Usage: run_clang_tidy.sh BUILD_DIR
 set -u
 build=${1:?usage: run_clang_tidy.sh BUILD_DIR}
 cd "$(dirname "$0")/../.."
-files=$(find framework components -name '*.cpp' | sort)
+files=$(find framework components web -name '*.cpp' | sort)
 jobs=$(nproc 2>/dev/null || echo 2)
 echo "$files" | xargs -P "$jobs" -n 1 clang-tidy -p "$build" --quiet 2>/dev/null >"$build/clang-tidy.log"
 status=$?

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "sot/command.hpp"
+#include "sot/params.hpp"
 #include "sot/signal.hpp"
 
 namespace sot {
@@ -66,6 +67,13 @@ class Entity {
   /// Runs a command; throws sot::Error naming the entity, command and argument at fault.
   Value call(const std::string& command, const ValueList& args);
 
+  /// Hands the entity its validated parameters (the deployment loader does, once, right after
+  /// creation and before any plug). Throws what configure() throws.
+  void applyParams(const Params& params);
+  /// The parameters that would recreate the entity as it is now, for export. By default those
+  /// applied; entities whose commands change their configuration override it.
+  virtual Params currentParams() const { return params_; }
+
   EntityInfo describe() const;
   /// The upstream text listings, for terminals and logs.
   std::string help() const;
@@ -80,6 +88,10 @@ class Entity {
   const std::vector<SignalBase*>& tickSignals() const { return tickSignals_; }
 
  protected:
+  /// Reads validated parameters (types, sizes, ranges and defaults are already checked against
+  /// the type's ParamSchema). Throw sot::Error for what the schema cannot express.
+  virtual void configure(const Params&) {}
+
   void setDescription(std::string type, std::string doc);
   void setPeriodic(bool periodic) { periodic_ = periodic; }
   /// Declares that `s` is evaluated at every tick (an input the tick hook reads, for instance).
@@ -101,6 +113,7 @@ class Entity {
   std::string type_;
   std::string doc_;
   bool periodic_ = false;
+  Params params_;
   std::vector<SignalBase*> signals_;
   std::vector<SignalBase*> tickSignals_;
   std::map<std::string, Command> commands_;

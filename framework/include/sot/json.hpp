@@ -4,6 +4,7 @@
 #include <string>
 
 #include "sot/entity.hpp"
+#include "sot/params.hpp"
 #include "sot/value.hpp"
 
 // JSON conversions of the outside contract (values, introspection, graph). Only the forward
@@ -28,7 +29,14 @@ nlohmann::json valueToJson(const Value& v);
 nlohmann::json toJson(const EntityInfo& info);
 /// {"entities": [{"name", "type"}], "edges": [{"from", "to"}]}
 nlohmann::json graphToJson(const Pool& pool);
-/// [{"type", "plugin", "doc"}]
+/// [{"type", "plugin", "doc", "params"}], params as a JSON Schema.
 nlohmann::json factoryToJson(const Factory& factory);
+
+/// A type's parameters as a JSON Schema object (types, sizes, ranges, defaults, docs).
+nlohmann::json toJsonSchema(const ParamSchema& schema);
+/// One parameter's value from JSON already checked against toJsonSchema(); paths as given.
+Value paramFromJson(const ParamSpec& spec, const nlohmann::json& j, const std::string& what);
+/// Parameters back to JSON, as a descriptor writes them.
+nlohmann::json paramsToJson(const Params& params);
 
 }  // namespace sot

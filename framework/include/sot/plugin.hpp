@@ -10,7 +10,7 @@
 namespace sot {
 
 /// Bumped whenever the framework's classes change layout or meaning for plugins.
-constexpr std::uint32_t kPluginAbiVersion = 1;
+constexpr std::uint32_t kPluginAbiVersion = 2;
 
 /// Collects what a plugin registers; nothing reaches the factory unless the whole registration
 /// succeeds.
@@ -19,13 +19,19 @@ class PluginRegistrar {
   explicit PluginRegistrar(std::string plugin) : plugin_(std::move(plugin)) {}
 
   /// Registers entity type T, constructible from its instance name.
+  /// Registers entity type T, constructible from its instance name, with the schema of its
+  /// parameters (none by default: a descriptor giving it params is refused).
   template <class T>
-  void add(const std::string& type, const std::string& doc) {
-    add(type, doc, [](const std::string& name) -> std::unique_ptr<Entity> {
-      return std::make_unique<T>(name);
-    });
+  void add(const std::string& type, const std::string& doc, ParamSchema params = {}) {
+    add(
+        type, doc,
+        [](const std::string& name) -> std::unique_ptr<Entity> {
+          return std::make_unique<T>(name);
+        },
+        std::move(params));
   }
-  void add(const std::string& type, const std::string& doc, Factory::Creator creator);
+  void add(const std::string& type, const std::string& doc, Factory::Creator creator,
+           ParamSchema params = {});
 
   const std::string& plugin() const { return plugin_; }
 
@@ -35,6 +41,7 @@ class PluginRegistrar {
     std::string type;
     std::string doc;
     Factory::Creator creator;
+    ParamSchema params;
   };
   std::string plugin_;
   std::vector<Pending> pending_;

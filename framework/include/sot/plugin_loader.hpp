@@ -4,6 +4,7 @@
 #include <vector>
 
 #include "sot/factory.hpp"
+#include "sot/plugin.hpp"
 
 struct SotPluginEntry;
 
@@ -27,6 +28,10 @@ class PluginLoader {
   /// (PluginError) saying what is wrong: file not found, not a shared library, missing entry
   /// point, ABI mismatch, a type already registered, a registration that throws.
   std::string load(const std::string& plugin);
+
+  /// Registers a plugin linked into the executable (tests, static builds) and records it as
+  /// loaded, so that a descriptor naming it finds it without a shared library.
+  void addStatic(const std::string& name, PluginRegisterFn fn);
 
   /// Names of the plugins loaded so far.
   std::vector<std::string> loaded() const;

@@ -40,6 +40,8 @@ class Scheduler {
   void clearFault();
 
   const std::vector<SignalBase*>& schedule() const { return order_; }
+  /// The signals added with addSignal(), as "entity.signal".
+  const std::vector<std::string>& extraSignals() const { return extra_; }
   const std::vector<Entity*>& periodicEntities() const { return periodic_; }
   const char* fault() const { return fault_.data(); }
 

@@ -1,0 +1,70 @@
+#include <cstdio>
+#include <string>
+#include <vector>
+
+#include "options.hpp"
+
+namespace {
+
+const char* const kHelp = R"(usage: sot COMMAND [ARGS]
+
+Whole-body robot control: load a deployment descriptor, run its control loop, check it, draw it.
+
+commands:
+  run DEPLOYMENT.json [--paused]          run in real time until interrupted (Ctrl-C)
+  run DEPLOYMENT.json --ticks N [--print ENT.SIG[,ENT.SIG...]]
+                                          batch: N ticks as fast as possible, one JSON line per
+                                          tick: {"tick": k, "time": t, "values": {...}}
+  check DEPLOYMENT.json                   validate only; errors as FILE:LINE:COL: /pointer: message
+  graph DEPLOYMENT.json [--format dot|json|descriptor]
+                                          the graph without running it
+  help [COMMAND]                          this text, or a command's
+
+`sot COMMAND --help` describes each command.
+
+exit codes:
+  0   success
+  1   the run failed (a component fault, a file that cannot be written)
+  2   the deployment does not validate (each error is printed on stderr)
+  64  the command line is wrong
+
+environment:
+  SOT_PLUGIN_PATH    colon-separated folders searched for plugins before the built-in one
+  SOT_PROJECT_ROOT   where relative paths resolve when not found beside the descriptor
+)";
+
+int help(const std::string& command) {
+  if (command == "run" || command == "check" || command == "graph") {
+    std::vector<std::string> args{"--help"};
+    if (command == "run") return sot::cli::runCommand(args);
+    if (command == "check") return sot::cli::checkCommand(args);
+    return sot::cli::graphCommand(args);
+  }
+  std::fputs(kHelp, stdout);
+  return sot::cli::kOk;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::vector<std::string> args(argv + 1, argv + argc);
+  if (args.empty()) {
+    std::fputs(kHelp, stderr);
+    return sot::cli::kUsage;
+  }
+  const std::string command = args.front();
+  args.erase(args.begin());
+  if (command == "--help" || command == "-h" || command == "help") {
+    return help(args.empty() ? "" : args.front());
+  }
+  if (command == "--version") {
+    std::printf("sot %s\n", SOT_VERSION);
+    return sot::cli::kOk;
+  }
+  if (command == "run") return sot::cli::runCommand(args);
+  if (command == "check") return sot::cli::checkCommand(args);
+  if (command == "graph") return sot::cli::graphCommand(args);
+  std::fprintf(stderr, "sot: unknown command '%s' (commands: run, check, graph, help)\n",
+               command.c_str());
+  return sot::cli::kUsage;
+}

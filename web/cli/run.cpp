@@ -1,0 +1,162 @@
+#include <csignal>
+#include <cstdio>
+#include <nlohmann/json.hpp>
+#include <sot/json.hpp>
+#include <sot/runtime.hpp>
+
+#include "options.hpp"
+#include "session.hpp"
+
+namespace sot::cli {
+
+namespace {
+
+const char* const kRunHelp = R"(usage: sot run DEPLOYMENT.json [--paused]
+       sot run DEPLOYMENT.json --ticks N [--print ENT.SIG[,ENT.SIG...]]
+
+Loads a deployment and runs its control loop.
+
+Real time (without --ticks): the loop ticks at the deployment's period against the monotonic
+clock until SIGINT (Ctrl-C) or SIGTERM, then prints the loop statistics. --paused starts it
+paused. --port, --bind and --token are accepted for the API server.
+
+Batch (--ticks N): no wall clock; computes ticks 0 to N-1 as fast as possible and prints, after
+each, one JSON line
+  {"tick": k, "time": t, "values": {"ent.sig": value, ...}}
+for the signals named by --print (computed at every tick). The same deployment gives the same
+bytes on every run.
+
+Exit 0 on success, 1 when a component fault stopped the run, 2 when the deployment does not
+validate, 64 on a wrong command line (an unknown --print signal included).
+)";
+
+std::vector<std::string> splitList(const std::string& s) {
+  std::vector<std::string> out;
+  std::size_t start = 0;
+  while (start <= s.size()) {
+    const std::size_t comma = s.find(',', start);
+    const std::string item = s.substr(start, comma - start);
+    if (!item.empty()) out.push_back(item);
+    if (comma == std::string::npos) break;
+    start = comma + 1;
+  }
+  return out;
+}
+
+std::int64_t tickCount(const std::string& text) {
+  std::size_t used = 0;
+  long long n = -1;
+  try {
+    n = std::stoll(text, &used);
+  } catch (const std::exception&) {
+    used = 0;
+  }
+  if (used != text.size() || n < 0) {
+    throw UsageError("--ticks expects a non-negative integer, got '" + text + "'");
+  }
+  return n;
+}
+
+int batch(Session& session, std::unique_ptr<Graph> graph, const Options& o) {
+  const std::int64_t ticks = tickCount(o.get("ticks"));
+  std::vector<std::pair<std::string, SignalBase*>> printed;
+  for (const auto& name : splitList(o.get("print"))) {
+    try {
+      SignalBase& s = graph->pool.signal(name);
+      graph->scheduler.addSignal(s);
+      printed.emplace_back(name, &s);
+    } catch (const Error& e) {
+      throw UsageError(std::string("--print: ") + e.what());
+    }
+  }
+  try {
+    graph->scheduler.compile();
+  } catch (const Error& e) {
+    std::fprintf(stderr, "sot run: --print: %s\n", e.what());
+    return kInvalidDeployment;
+  }
+  const double period = graph->period;
+  Runtime runtime(std::move(graph));
+  const bool ok = runtime.runBatch(ticks, [&](const Graph&, std::int64_t tick) {
+    nlohmann::ordered_json line;
+    line["tick"] = tick;
+    line["time"] = static_cast<double>(tick) * period;
+    line["values"] = nlohmann::ordered_json::object();
+    for (const auto& [name, s] : printed) {
+      line["values"][name] = nlohmann::ordered_json::parse(valueToJson(s->peek()).dump());
+    }
+    std::fputs((line.dump() + "\n").c_str(), stdout);
+  });
+  (void)session;
+  if (!ok) {
+    const RuntimeStatus st = runtime.status();
+    std::fprintf(stderr, "sot run: fault at tick %lld: %s\n", static_cast<long long>(st.tick),
+                 st.fault.data());
+    return kFailure;
+  }
+  return std::fflush(stdout) == 0 ? kOk : kFailure;
+}
+
+void drainLog(Runtime& runtime) {
+  runtime.log().drain([](const LogRecord& r) {
+    std::fprintf(stderr, "[%s] tick %lld: %s\n", logLevelName(r.level),
+                 static_cast<long long>(r.tick), r.text);
+  });
+}
+
+void printStats(const rt::TickStatsSummary& s) {
+  std::printf(
+      "ticks: %llu, overruns: %llu, skipped: %llu\n"
+      "compute wall us: p50 %.2f, p99 %.2f, max %.2f; cpu us: p50 %.2f, p99 %.2f, max %.2f\n",
+      static_cast<unsigned long long>(s.ticks), static_cast<unsigned long long>(s.overruns),
+      static_cast<unsigned long long>(s.skipped), s.wall.p50_us, s.wall.p99_us, s.wall.max_us,
+      s.cpu.p50_us, s.cpu.p99_us, s.cpu.max_us);
+}
+
+int realTime(std::unique_ptr<Graph> graph, const Options& o) {
+  // The loop thread inherits this mask, so the signals reach only sigtimedwait below.
+  sigset_t stopSignals;
+  sigemptyset(&stopSignals);
+  sigaddset(&stopSignals, SIGINT);
+  sigaddset(&stopSignals, SIGTERM);
+  pthread_sigmask(SIG_BLOCK, &stopSignals, nullptr);
+  const std::string name = graph->name;
+  const double period = graph->period;
+  Runtime runtime(std::move(graph));
+  runtime.start(o.has("paused"));
+  std::printf("running: %s, period %g s%s; stop with Ctrl-C\n", name.c_str(), period,
+              o.has("paused") ? ", paused" : "");
+  std::fflush(stdout);
+  const timespec wait{0, 200'000'000};
+  while (sigtimedwait(&stopSignals, nullptr, &wait) < 0) drainLog(runtime);
+  runtime.stop();
+  drainLog(runtime);
+  printStats(runtime.stats());
+  return runtime.status().faulted ? kFailure : kOk;
+}
+
+}  // namespace
+
+int runCommand(const std::vector<std::string>& args) {
+  try {
+    const Options o =
+        parseOptions(args, {"help", "paused"}, {"ticks", "print", "port", "bind", "token"});
+    if (o.has("help")) {
+      std::fputs(kRunHelp, stdout);
+      return kOk;
+    }
+    if (o.positional.size() != 1) {
+      throw UsageError("sot run takes one DEPLOYMENT.json (see sot run --help)");
+    }
+    if (o.has("print") && !o.has("ticks")) throw UsageError("--print needs --ticks N");
+    Session session;
+    auto graph = session.load(o.positional.front());
+    if (!graph) return kInvalidDeployment;
+    return o.has("ticks") ? batch(session, std::move(graph), o) : realTime(std::move(graph), o);
+  } catch (const UsageError& e) {
+    std::fprintf(stderr, "sot run: %s\n", e.what());
+    return kUsage;
+  }
+}
+
+}  // namespace sot::cli
