@@ -41,8 +41,12 @@ configure: deps
 build: configure
 	cmake --build $(BUILD_DIR) -j $(JOBS)
 
+# Until the humanoid deployment and its dashboard exist, the tutorial deployment in real time.
+DEPLOYMENT ?= deploy/pendulum.json
+PRINT ?= robot.state
 run: build
-	$(BUILD_DIR)/bin/sot-tutorial-demo
+	$(BUILD_DIR)/bin/sot check $(DEPLOYMENT)
+	$(BUILD_DIR)/bin/sot run $(DEPLOYMENT) --print $(PRINT)
 
 test: build
 	cd $(BUILD_DIR) && ctest --output-on-failure -j $(JOBS) $(CTEST_ARGS)

@@ -29,6 +29,7 @@ add_library(sot_framework SHARED
   src/deployment/builder.cpp
   src/deployment/diagnostics.cpp
   src/deployment/export.cpp
+  src/deployment/live.cpp
   src/deployment/loader.cpp
   src/deployment/merge.cpp
   src/deployment/reader.cpp

@@ -55,7 +55,7 @@ Params InvertedPendulum::currentParams() const {
 double InvertedPendulum::positive(const char* what, double value) {
   if (!(value > 0.0)) {
     throw Error(ErrorCode::InvalidArgument,
-                std::string(what) + " must be positive, got " + std::to_string(value));
+                std::string(what) + " must be positive, got " + toString(Value(value)));
   }
   return value;
 }

@@ -21,10 +21,11 @@ class Reader {
   }
 
  private:
-  [[noreturn]] void fail(const std::string& message) const {
-    throw JsonSyntaxError(
-        doc_.file + ":" + std::to_string(line_) + ":" + std::to_string(column_) + ": " + message,
-        here());
+  [[noreturn]] void fail(const std::string& message) const { failAt(here(), message); }
+  [[noreturn]] void failAt(SourceLocation at, const std::string& message) const {
+    throw JsonSyntaxError(doc_.file + ":" + std::to_string(at.line) + ":" +
+                              std::to_string(at.column) + ": " + message,
+                          at);
   }
 
   SourceLocation here() const { return {line_, column_}; }
@@ -270,7 +271,9 @@ class Reader {
     }
     const std::string copy(token);
     const double d = std::strtod(copy.c_str(), nullptr);
-    if (!std::isfinite(d)) fail("number " + copy + " is out of range");
+    // A number holds on one line of ASCII: its start is that many columns back.
+    const SourceLocation at{line_, column_ - static_cast<int>(pos_ - start)};
+    if (!std::isfinite(d)) failAt(at, "number " + copy + " is out of range");
     return d;
   }
 

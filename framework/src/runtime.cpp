@@ -35,6 +35,7 @@ class Runtime::ControlRequest final : public Request {
   std::int64_t target = 0;  ///< Step: the tick counter once they are computed
   bool ok = false;          ///< applied with an effect (a loop thread runs, in the right state)
   std::unique_ptr<Graph> graph;  ///< Replace: the new graph in, the old one out
+  Handover handover;             ///< Replace: run on both graphs just before the swap
 
  private:
   void setState(RunState state) noexcept;
@@ -73,6 +74,7 @@ void Runtime::ControlRequest::apply(Graph&) noexcept {
       ok = true;
       break;
     case Op::Replace: {
+      if (handover) handover(*rt.graph_, *graph);
       std::unique_ptr<Graph> old = std::move(rt.graph_);
       rt.setGraph(std::move(graph));
       rt.log_.log(LogLevel::Info, rt.tick_, "graph '%s' replaces '%s' at tick %lld",
@@ -319,10 +321,11 @@ std::int64_t Runtime::step(std::int64_t n) {
   }
 }
 
-std::unique_ptr<Graph> Runtime::replaceGraph(std::unique_ptr<Graph> graph) {
+std::unique_ptr<Graph> Runtime::replaceGraph(std::unique_ptr<Graph> graph, Handover handover) {
   checkGraph(graph.get(), "Runtime::replaceGraph");
   ControlRequest request(*this, ControlRequest::Op::Replace);
   request.graph = std::move(graph);
+  request.handover = std::move(handover);
   submit(request, "replaceGraph");
   return std::move(request.graph);
 }

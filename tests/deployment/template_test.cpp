@@ -45,7 +45,7 @@ TEST_F(DeploymentTest, TemplateErrorsPointAtTheInstanceAndNameTheTemplatePlace) 
   EXPECT_TRUE(hasDiagnostic(d, "/instances/0/args/length", "must be > 0, got -1"));
   EXPECT_TRUE(
       hasDiagnostic(d, "/instances/1/args/nmae", "has no arg \"nmae\" (did you mean \"name\"?)"));
-  EXPECT_TRUE(hasDiagnostic(d, "/instances/1", "missing required arg \"name\""));
+  EXPECT_TRUE(hasDiagnostic(d, "/instances/1/args", "missing required arg \"name\""));
   EXPECT_TRUE(hasDiagnostic(d, "/instances/2/template",
                             "unknown template \"plnat\" (did you mean \"plant\"?)"));
   // Errors found after expansion are placed at the instance and name the template's line.

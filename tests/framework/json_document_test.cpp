@@ -69,7 +69,7 @@ TEST(JsonDocument, SyntaxErrorsNamePlaceAndProblem) {
   EXPECT_EQ(syntaxError("{\n  \"a\": tru}"), "d.json:2:11: expected 'true', got '}'");
   EXPECT_EQ(syntaxError("[NaN]"), "d.json:1:2: expected a value, got 'N'");
   EXPECT_EQ(syntaxError("[01]"), "d.json:1:3: a number cannot start with 0");
-  EXPECT_EQ(syntaxError("[1e999]"), "d.json:1:7: number 1e999 is out of range");
+  EXPECT_EQ(syntaxError("[1e999]"), "d.json:1:2: number 1e999 is out of range");
   EXPECT_EQ(syntaxError("\"abc"), "d.json:1:5: unterminated string");
   EXPECT_EQ(syntaxError("{} x"), "d.json:1:4: unexpected text after the JSON value");
   EXPECT_EQ(syntaxError(""), "d.json:1:1: expected a value, got the end of the text");

@@ -1,3 +1,4 @@
+#include <chrono>
 #include <csignal>
 #include <cstdio>
 #include <nlohmann/json.hpp>
@@ -11,14 +12,16 @@ namespace sot::cli {
 
 namespace {
 
-const char* const kRunHelp = R"(usage: sot run DEPLOYMENT.json [--paused]
+const char* const kRunHelp =
+    R"(usage: sot run DEPLOYMENT.json [--paused] [--print SIGS] [--duration S]
        sot run DEPLOYMENT.json --ticks N [--print ENT.SIG[,ENT.SIG...]]
 
 Loads a deployment and runs its control loop.
 
 Real time (without --ticks): the loop ticks at the deployment's period against the monotonic
-clock until SIGINT (Ctrl-C) or SIGTERM, then prints the loop statistics. --paused starts it
-paused. --port, --bind and --token are accepted for the API server.
+clock until SIGINT (Ctrl-C) or SIGTERM, or for --duration seconds, then prints the loop
+statistics. --paused starts it paused. --print prints the named signals once per second, as
+the JSON lines below. --port, --bind and --token are accepted for the API server.
 
 Batch (--ticks N): no wall clock; computes ticks 0 to N-1 as fast as possible and prints, after
 each, one JSON line
@@ -43,6 +46,28 @@ std::vector<std::string> splitList(const std::string& s) {
   return out;
 }
 
+using Printed = std::vector<std::pair<std::string, SignalBase*>>;
+
+/// The --print signals, added to the schedule so that they are computed at every tick.
+Printed printedSignals(Graph& graph, const Options& o) {
+  Printed printed;
+  for (const auto& name : splitList(o.get("print"))) {
+    try {
+      SignalBase& s = graph.pool.signal(name);
+      graph.scheduler.addSignal(s);
+      printed.emplace_back(name, &s);
+    } catch (const Error& e) {
+      throw UsageError(std::string("--print: ") + e.what());
+    }
+  }
+  try {
+    graph.scheduler.compile();
+  } catch (const Error& e) {
+    throw UsageError(std::string("--print: ") + e.what());
+  }
+  return printed;
+}
+
 std::int64_t tickCount(const std::string& text) {
   std::size_t used = 0;
   long long n = -1;
@@ -57,37 +82,26 @@ std::int64_t tickCount(const std::string& text) {
   return n;
 }
 
-int batch(Session& session, std::unique_ptr<Graph> graph, const Options& o) {
+/// The JSON line of one tick: {"tick": k, "time": t, "values": {...}}.
+std::string tickLine(std::int64_t tick, double period, const Printed& printed) {
+  nlohmann::ordered_json line;
+  line["tick"] = tick;
+  line["time"] = static_cast<double>(tick) * period;
+  line["values"] = nlohmann::ordered_json::object();
+  for (const auto& [name, s] : printed) {
+    line["values"][name] = nlohmann::ordered_json::parse(valueToJson(s->peek()).dump());
+  }
+  return line.dump() + "\n";
+}
+
+int batch(std::unique_ptr<Graph> graph, const Options& o) {
   const std::int64_t ticks = tickCount(o.get("ticks"));
-  std::vector<std::pair<std::string, SignalBase*>> printed;
-  for (const auto& name : splitList(o.get("print"))) {
-    try {
-      SignalBase& s = graph->pool.signal(name);
-      graph->scheduler.addSignal(s);
-      printed.emplace_back(name, &s);
-    } catch (const Error& e) {
-      throw UsageError(std::string("--print: ") + e.what());
-    }
-  }
-  try {
-    graph->scheduler.compile();
-  } catch (const Error& e) {
-    std::fprintf(stderr, "sot run: --print: %s\n", e.what());
-    return kInvalidDeployment;
-  }
+  const Printed printed = printedSignals(*graph, o);
   const double period = graph->period;
   Runtime runtime(std::move(graph));
   const bool ok = runtime.runBatch(ticks, [&](const Graph&, std::int64_t tick) {
-    nlohmann::ordered_json line;
-    line["tick"] = tick;
-    line["time"] = static_cast<double>(tick) * period;
-    line["values"] = nlohmann::ordered_json::object();
-    for (const auto& [name, s] : printed) {
-      line["values"][name] = nlohmann::ordered_json::parse(valueToJson(s->peek()).dump());
-    }
-    std::fputs((line.dump() + "\n").c_str(), stdout);
+    std::fputs(tickLine(tick, period, printed).c_str(), stdout);
   });
-  (void)session;
   if (!ok) {
     const RuntimeStatus st = runtime.status();
     std::fprintf(stderr, "sot run: fault at tick %lld: %s\n", static_cast<long long>(st.tick),
@@ -113,7 +127,23 @@ void printStats(const rt::TickStatsSummary& s) {
       s.cpu.p50_us, s.cpu.p99_us, s.cpu.max_us);
 }
 
+double seconds(const std::string& text) {
+  std::size_t used = 0;
+  double d = -1;
+  try {
+    d = std::stod(text, &used);
+  } catch (const std::exception&) {
+    used = 0;
+  }
+  if (used != text.size() || !(d > 0)) {
+    throw UsageError("--duration expects a positive number of seconds, got '" + text + "'");
+  }
+  return d;
+}
+
 int realTime(std::unique_ptr<Graph> graph, const Options& o) {
+  const double duration = o.has("duration") ? seconds(o.get("duration")) : 0.0;
+  const Printed printed = printedSignals(*graph, o);
   // The loop thread inherits this mask, so the signals reach only sigtimedwait below.
   sigset_t stopSignals;
   sigemptyset(&stopSignals);
@@ -127,8 +157,22 @@ int realTime(std::unique_ptr<Graph> graph, const Options& o) {
   std::printf("running: %s, period %g s%s; stop with Ctrl-C\n", name.c_str(), period,
               o.has("paused") ? ", paused" : "");
   std::fflush(stdout);
-  const timespec wait{0, 200'000'000};
-  while (sigtimedwait(&stopSignals, nullptr, &wait) < 0) drainLog(runtime);
+  using Clock = std::chrono::steady_clock;
+  const auto start = Clock::now();
+  auto nextPrint = start + std::chrono::seconds(1);
+  const timespec wait{0, 100'000'000};
+  while (sigtimedwait(&stopSignals, nullptr, &wait) < 0) {
+    drainLog(runtime);
+    const auto now = Clock::now();
+    if (!printed.empty() && now >= nextPrint) {
+      nextPrint += std::chrono::seconds(1);
+      const std::string line = runtime.execute(
+          [&](Graph&) { return tickLine(runtime.status().tick - 1, period, printed); });
+      std::fputs(line.c_str(), stdout);
+      std::fflush(stdout);
+    }
+    if (duration > 0 && std::chrono::duration<double>(now - start).count() >= duration) break;
+  }
   runtime.stop();
   drainLog(runtime);
   printStats(runtime.stats());
@@ -139,8 +183,8 @@ int realTime(std::unique_ptr<Graph> graph, const Options& o) {
 
 int runCommand(const std::vector<std::string>& args) {
   try {
-    const Options o =
-        parseOptions(args, {"help", "paused"}, {"ticks", "print", "port", "bind", "token"});
+    const Options o = parseOptions(args, {"help", "paused"},
+                                   {"ticks", "print", "duration", "port", "bind", "token"});
     if (o.has("help")) {
       std::fputs(kRunHelp, stdout);
       return kOk;
@@ -148,11 +192,10 @@ int runCommand(const std::vector<std::string>& args) {
     if (o.positional.size() != 1) {
       throw UsageError("sot run takes one DEPLOYMENT.json (see sot run --help)");
     }
-    if (o.has("print") && !o.has("ticks")) throw UsageError("--print needs --ticks N");
     Session session;
     auto graph = session.load(o.positional.front());
     if (!graph) return kInvalidDeployment;
-    return o.has("ticks") ? batch(session, std::move(graph), o) : realTime(std::move(graph), o);
+    return o.has("ticks") ? batch(std::move(graph), o) : realTime(std::move(graph), o);
   } catch (const UsageError& e) {
     std::fprintf(stderr, "sot run: %s\n", e.what());
     return kUsage;

@@ -94,21 +94,23 @@ namespace detail {
 template <class T>
 class SeqLock {
   static_assert(std::is_trivially_copyable_v<T>, "SeqLock needs a trivially copyable type");
-  static constexpr std::size_t kWords = (sizeof(T) + 7) / 8;
+  static_assert(sizeof(T) % sizeof(std::uint64_t) == 0, "SeqLock needs whole words");
+  static constexpr std::size_t kWords = sizeof(T) / sizeof(std::uint64_t);
 
  public:
   /// Writer only. Writes the first `bytes` bytes of `value` (rounded up to whole words); the
   /// rest keeps what an earlier store wrote.
   void store(const T& value, std::size_t bytes = sizeof(T)) noexcept {
     const std::size_t n = std::min((bytes + 7) / 8, kWords);
-    if (n == 0) return;
-    std::array<std::uint64_t, kWords> buf;  // the first n words only are filled and read
-    buf[n - 1] = 0;
-    std::memcpy(buf.data(), static_cast<const void*>(&value), std::min(n * 8, sizeof(T)));
+    const auto* src = reinterpret_cast<const unsigned char*>(&value);
     const std::uint64_t s = seq_.load(std::memory_order_relaxed);
     seq_.store(s + 1, std::memory_order_relaxed);
     // Release words: a reader that sees one of them also sees the odd sequence number.
-    for (std::size_t i = 0; i < n; ++i) words_[i].store(buf[i], std::memory_order_release);
+    for (std::size_t i = 0; i < n; ++i) {
+      std::uint64_t w;
+      std::memcpy(&w, src + i * sizeof(w), sizeof(w));
+      words_[i].store(w, std::memory_order_release);
+    }
     seq_.store(s + 2, std::memory_order_release);
   }
 
@@ -216,8 +218,8 @@ class Runtime {
   /// Launches the loop thread (real-time mode), running or paused. Throws sot::Error (Busy) if
   /// it already runs or a batch runs.
   void start(bool paused = false);
-  /// Stops and joins the loop thread; pending requests are applied first. Does nothing when no
-  /// loop thread runs.
+  /// Stops and joins the loop thread, within about one period; pending requests are applied
+  /// first. Does nothing when no loop thread runs.
   void stop();
 
   /// Pause / resume the loop thread at the next tick boundary and wait for it (at most about
@@ -236,8 +238,9 @@ class Runtime {
   bool runBatch(std::int64_t n,
                 const std::function<void(const Graph&, std::int64_t tick)>& afterTick = nullptr);
 
-  /// Hands a request to the loop. False (request untouched) when the queue is full. When no
-  /// loop thread runs, the request is applied at once on the calling thread.
+  /// Hands a request to the loop. False (request untouched) when the queue is full. When
+  /// neither the loop thread nor a batch runs, or when called from the thread that runs the
+  /// graph, the request is applied at once on the calling thread.
   bool post(Request& request);
   /// Posts `fn(graph)` and waits until the loop applied it; returns its result. Throws
   /// sot::Error (Busy, "request queue full") when rejected; rethrows what fn throws.
@@ -246,10 +249,13 @@ class Runtime {
 
   /// Swaps in a new graph between two ticks (atomically for every observer); the old graph is
   /// returned to the caller for destruction outside the loop. The tick counter carries on, the
-  /// new period applies from the next boundary, and a latched fault is cleared with the graph
-  /// that raised it. Throws sot::Error: InvalidArgument on a null graph or a bad period, Busy
-  /// when the queue is full.
-  std::unique_ptr<Graph> replaceGraph(std::unique_ptr<Graph> graph);
+  /// new period applies at once (the next boundary is one new period after the swap), and a
+  /// latched fault is cleared with the graph that raised it. Throws sot::Error: InvalidArgument
+  /// on a null graph or a bad period, Busy when the queue is full (the new graph is then
+  /// destroyed). `handover(old, fresh)`, when given, runs in the same boundary just before the
+  /// swap (to carry state over); it must not throw.
+  using Handover = std::function<void(const Graph& old, Graph& fresh)>;
+  std::unique_ptr<Graph> replaceGraph(std::unique_ptr<Graph> graph, Handover handover = nullptr);
 
   RuntimeStatus status() const;
   rt::TickStatsSummary stats() const;
@@ -262,7 +268,6 @@ class Runtime {
  private:
   enum class Driver { None, Thread, Batch };
   class ControlRequest;
-  friend class ControlRequest;
   struct BatchScope;
 
   void waitDone(const Request& request) const;

@@ -103,6 +103,9 @@ class SignalBase {
   /// Sets a constant (checked against type and shape): an output's callback is disabled, an
   /// input is unplugged.
   virtual void setValue(const Value& value) = 0;
+  /// Both stored outputs of the same type: takes `other`'s value and time (a graph replaced by
+  /// an equivalent one keeps its entities' state). False, changing nothing, otherwise.
+  virtual bool takeStored(const SignalBase& other) = 0;
   /// Plugs this input to `from` (type-checked, refuses cycles).
   void plug(SignalBase& from);
   /// Unplugs this input; it falls back to its constant if it has one.
@@ -227,6 +230,15 @@ class Output : public SignalBase {
   }
   Value peek() const override { return Value(value_); }
   void setValue(const Value& v) override;
+  bool takeStored(const SignalBase& other) override {
+    if (other.type() != type() || other.direction() != Direction::Out ||
+        status() != SignalStatus::Stored || other.status() != SignalStatus::Stored) {
+      return false;
+    }
+    value_ = static_cast<const Output<T>&>(other).value_;
+    markChanged(other.time());
+    return true;
+  }
 
  protected:
   void compute(Time t) override { fn_(value_, t); }
@@ -274,6 +286,7 @@ class Input : public SignalBase {
   Value read(Time t) override;
   Value peek() const override { return Value(value()); }
   void setValue(const Value& v) override;
+  bool takeStored(const SignalBase&) override { return false; }
 
  protected:
   void compute(Time) override {}

@@ -41,8 +41,11 @@ std::unique_ptr<Graph> Builder::build(const Descriptor& d) {
   for (const auto& p : d.plugs) plug(p, *g);
   for (const auto& s : d.sets) set(s, *g);
   for (const auto& s : d.evaluate) evaluate(s, *g);
+  // Commands are checked in any case, and run only on a graph that is complete so far.
+  std::vector<ValueList> args(d.commands.size());
+  for (std::size_t i = 0; i < d.commands.size(); ++i) checkCommand(d.commands[i], *g, args[i]);
   if (diags_.empty()) {
-    for (const auto& c : d.commands) command(c, *g);
+    for (std::size_t i = 0; i < d.commands.size(); ++i) runCommand(d.commands[i], *g, args[i]);
   }
   if (diags_.empty()) compile(d, *g);
   return g;
@@ -104,6 +107,7 @@ void Builder::createEntities(const Descriptor& d, Graph& g) {
 }
 
 bool Builder::readParams(const EntityDecl& e, const FactoryEntry& type, Params& out) {
+  if (!e.params.is_object()) return false;  // reported against the descriptor schema
   const nlohmann::json schema = toJsonSchema(type.params);
   std::vector<SchemaIssue> issues;
   if (!validateSchema(schema, schema, e.params, "/params", issues)) {
@@ -158,7 +162,7 @@ SignalBase* Builder::find(const Graph& g, const Origin& o, const std::string& su
                           const std::string& path) {
   const std::size_t dot = path.find('.');
   if (dot == std::string::npos || dot == 0 || dot + 1 == path.size()) {
-    diags_.add(o, sub, "expected \"entity.signal\", got \"" + path + "\"");
+    if (!diags_.has(o, sub)) diags_.add(o, sub, "expected \"entity.signal\", got \"" + path + "\"");
     return nullptr;
   }
   Entity* e = findEntity(g, o, sub, path.substr(0, dot));
@@ -179,6 +183,13 @@ void Builder::plug(const PlugDecl& p, Graph& g) {
   SignalBase* from = find(g, p.at, "/from", p.from);
   SignalBase* to = find(g, p.at, "/to", p.to);
   if (from == nullptr || to == nullptr) return;
+  if (from->direction() != Direction::Out) {
+    diags_.add(p.at, "/from",
+               "\"" + p.from + "\" is an input; a plug comes from an output (outputs of " +
+                   from->entity()->name() + ": " + signalNames(*from->entity(), Direction::Out) +
+                   ")");
+    return;
+  }
   if (to->direction() != Direction::In) {
     diags_.add(p.at, "/to",
                "\"" + p.to + "\" is an output; a plug goes into an input (inputs of " +
@@ -223,9 +234,9 @@ void Builder::evaluate(const SignalDecl& s, Graph& g) {
   if (SignalBase* sig = find(g, s.at, "", s.signal)) g.scheduler.addSignal(*sig);
 }
 
-void Builder::command(const CommandDecl& c, Graph& g) {
+bool Builder::checkCommand(const CommandDecl& c, Graph& g, ValueList& args) {
   Entity* e = findEntity(g, c.at, "/entity", c.entity);
-  if (e == nullptr) return;
+  if (e == nullptr) return false;
   auto it = e->commands().find(c.command);
   if (it == e->commands().end()) {
     std::vector<std::string> known;
@@ -239,27 +250,37 @@ void Builder::command(const CommandDecl& c, Graph& g) {
                "entity \"" + e->name() + "\" (" + e->className() + ") has no command \"" +
                    c.command + "\"" + (close.empty() ? "" : " (did you mean \"" + close + "\"?)") +
                    "; commands: " + (list.empty() ? "none" : list));
-    return;
+    return false;
   }
   const auto& types = it->second.argTypes();
   if (c.args.size() != types.size()) {
-    diags_.add(c.at, "/args",
+    diags_.add(c.at, c.args.empty() ? "" : "/args",
                "command " + c.entity + "." + c.command + " takes " + std::to_string(types.size()) +
                    " argument(s), got " + std::to_string(c.args.size()));
-    return;
+    return false;
   }
-  try {
-    ValueList args;
-    for (std::size_t i = 0; i < types.size(); ++i) {
-      args.push_back(
-          valueFromJson(c.args[i], types[i], {}, c.at.pointer + "/args/" + std::to_string(i)));
+  for (std::size_t i = 0; i < types.size(); ++i) {
+    const std::string ptr = c.at.pointer + "/args/" + std::to_string(i);
+    try {
+      args.push_back(valueFromJson(c.args[i], types[i], {}, ptr));
+    } catch (const std::exception& err) {
+      auto [where, message] = splitPointer(err.what(), ptr);
+      Origin o = c.at;
+      o.pointer.clear();
+      diags_.add(o, where,
+                 message + " (argument " + std::to_string(i + 1) + " of " + c.entity + "." +
+                     c.command + ")");
+      return false;
     }
-    e->call(c.command, args);
+  }
+  return true;
+}
+
+void Builder::runCommand(const CommandDecl& c, Graph& g, const ValueList& args) {
+  try {
+    g.pool.entity(c.entity).call(c.command, args);
   } catch (const std::exception& err) {
-    auto [ptr, message] = splitPointer(err.what(), c.at.pointer + "/args/");
-    Origin o = c.at;
-    o.pointer.clear();
-    diags_.add(o, ptr == c.at.pointer + "/args/" ? c.at.pointer : ptr, message);
+    diags_.add(c.at, "", err.what());
   }
 }
 
@@ -267,15 +288,20 @@ void Builder::compile(const Descriptor& d, Graph& g) {
   try {
     g.scheduler.compile();
   } catch (const std::exception& e) {
-    // The message names the unplugged input; point at the entity that owns it when we can.
+    // "signal ENTITY.INPUT is not plugged...": blame the entity that owns the input.
+    const std::string what = e.what();
+    const std::string prefix = "signal ";
+    const std::size_t dot = what.find('.');
+    const std::string owner = what.rfind(prefix, 0) == 0 && dot != std::string::npos
+                                  ? what.substr(prefix.size(), dot - prefix.size())
+                                  : std::string();
     for (const auto& decl : d.entities) {
-      if (std::string(e.what()).find(decl.name + ".") != std::string::npos) {
-        diags_.add(decl.at, "", e.what());
+      if (decl.name == owner) {
+        diags_.add(decl.at, "", what);
         return;
       }
     }
-    diags_.addRaw(
-        {d.entities.empty() ? "" : d.entities.front().at.file->doc.file, 1, 1, "", e.what()});
+    diags_.addRaw({d.entities.empty() ? "" : d.entities.front().at.file->doc.file, 1, 1, "", what});
   }
 }
 

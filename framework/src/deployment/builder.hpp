@@ -21,7 +21,9 @@ class Builder {
   bool readParams(const EntityDecl& e, const FactoryEntry& type, Params& out);
   void plug(const PlugDecl& p, Graph& g);
   void set(const SetDecl& s, Graph& g);
-  void command(const CommandDecl& c, Graph& g);
+  /// Resolves a command and converts its arguments, reporting what is wrong.
+  bool checkCommand(const CommandDecl& c, Graph& g, ValueList& args);
+  void runCommand(const CommandDecl& c, Graph& g, const ValueList& args);
   void evaluate(const SignalDecl& s, Graph& g);
   void compile(const Descriptor& d, Graph& g);
   /// The signal at `path` ("entity.signal"), or null after reporting why.

@@ -42,8 +42,12 @@ class Diagnostics {
   /// A problem with no document to point into (a file that cannot be read).
   void addRaw(Diagnostic d) { list_.push_back(std::move(d)); }
   bool empty() const { return list_.empty(); }
+  /// True when a problem is already reported at that place (the schema saw it first).
+  bool has(const Origin& at, const std::string& subPointer) const;
   std::size_t size() const { return list_.size(); }
-  std::vector<Diagnostic> take() { return std::move(list_); }
+  /// Every problem, in document order: files in the order they were first reported, then
+  /// line and column.
+  std::vector<Diagnostic> take();
 
  private:
   std::vector<Diagnostic> list_;

@@ -1,3 +1,6 @@
+#include <algorithm>
+#include <tuple>
+
 #include "descriptor.hpp"
 
 namespace sot {
@@ -27,6 +30,29 @@ void Diagnostics::add(const SourceFile& file, const std::string& pointer,
                       const std::string& message) {
   const SourceLocation at = file.doc.locate(pointer);
   list_.push_back({file.doc.file, at.line, at.column, pointer, message});
+}
+
+bool Diagnostics::has(const Origin& at, const std::string& subPointer) const {
+  const std::string pointer = at.pointer + subPointer;
+  const std::string& file = at.viaFile ? at.viaFile->doc.file : at.file->doc.file;
+  for (const auto& d : list_) {
+    if (d.file == file && d.pointer == (at.viaFile ? at.viaPointer : pointer)) return true;
+  }
+  return false;
+}
+
+std::vector<Diagnostic> Diagnostics::take() {
+  std::vector<std::string> files;
+  for (const auto& d : list_) {
+    if (std::find(files.begin(), files.end(), d.file) == files.end()) files.push_back(d.file);
+  }
+  auto rank = [&](const Diagnostic& d) {
+    return std::make_tuple(std::find(files.begin(), files.end(), d.file) - files.begin(), d.line,
+                           d.column);
+  };
+  std::stable_sort(list_.begin(), list_.end(),
+                   [&](const Diagnostic& a, const Diagnostic& b) { return rank(a) < rank(b); });
+  return std::move(list_);
 }
 
 void Diagnostics::add(const Origin& at, const std::string& subPointer, const std::string& message) {

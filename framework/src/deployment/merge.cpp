@@ -9,15 +9,6 @@ using nlohmann::json;
 
 namespace {
 
-const char* const kPatchKeys[] = {"plugins", "entities", "remove",  "plugs",
-                                  "set",     "evaluate", "commands"};
-
-[[noreturn]] void fail(const JsonDocument& doc, const std::string& pointer,
-                       const std::string& message) {
-  const SourceLocation l = doc.locate(pointer);
-  throw DeploymentError({{doc.file, l.line, l.column, pointer, message}});
-}
-
 json& array(json& j, const char* key) {
   if (!j.contains(key) || !j[key].is_array()) j[key] = json::array();
   return j[key];
@@ -105,17 +96,26 @@ std::string mergeDescriptors(const std::string& baseText, const std::string& pat
   try {
     patch = parseJsonDocument(patchText, label);
   } catch (const JsonSyntaxError& e) {
-    throw DeploymentError({{label, e.where().line, e.where().column, "", e.what()}});
+    const std::string what = e.what();
+    const std::size_t cut = what.find(": ", label.size() + 1);
+    throw DeploymentError(
+        {{label, e.where().line, e.where().column, "",
+          "invalid JSON: " + (cut == std::string::npos ? what : what.substr(cut + 2))}});
   }
-  if (!patch.value.is_object())
-    fail(patch, "", "expected an object, got " + describeJson(patch.value));
-  for (const auto& [key, unused] : patch.value.items()) {
-    if (std::find(std::begin(kPatchKeys), std::end(kPatchKeys), key) == std::end(kPatchKeys)) {
-      fail(patch, "/" + pointerToken(key),
-           "unknown key \"" + key +
-               "\" in a partial deployment; expected one of: plugins, entities, remove, plugs, "
-               "set, evaluate, commands");
+  std::vector<SchemaIssue> issues;
+  const json& schema = deployment::descriptorSchema();
+  validateSchema(schema, schema.at("$defs").at("patch"), patch.value, "", issues);
+  if (!issues.empty() || !patch.issues.empty()) {
+    std::vector<Diagnostic> list;
+    for (const auto& i : patch.issues) {
+      list.push_back({label, i.where.line, i.where.column, i.pointer, i.message});
     }
+    for (const auto& i : issues) {
+      const SourceLocation l = patch.locate(i.pointer);
+      list.push_back(
+          {label, l.line, l.column, i.pointer, i.message + " (in a partial deployment)"});
+    }
+    throw DeploymentError(std::move(list));
   }
   for (const auto& name : patch.value.value("remove", json::array())) {
     if (name.is_string()) removeEntity(base, name.get<std::string>());

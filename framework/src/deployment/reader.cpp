@@ -33,6 +33,20 @@ const char* defName(FileKind kind) {
   }
 }
 
+bool sameKind(const json& v, const std::string&) { return v.is_string(); }
+bool sameKind(const json& v, bool) { return v.is_boolean(); }
+bool sameKind(const json& v, double) { return v.is_number(); }
+bool sameKind(const json& v, const json& fallback) { return v.type() == fallback.type(); }
+
+/// j[key] when it has the kind of `fallback`, else `fallback` (the schema reports the mismatch).
+template <class T>
+T valueOr(const json& j, const char* key, T fallback) {
+  if (!j.is_object()) return fallback;
+  auto it = j.find(key);
+  if (it == j.end() || !sameKind(*it, fallback)) return fallback;
+  return it->template get<T>();
+}
+
 std::string canonical(const std::string& path) {
   std::error_code ec;
   fs::path p = fs::weakly_canonical(fs::absolute(path), ec);
@@ -50,8 +64,8 @@ class Reader {
     if (!validate(*top, FileKind::Top)) return std::move(out_);
     if (text == nullptr) stack_.push_back(canonical(path));
     const json& j = top->doc.value;
-    out_.name = j.value("name", std::string());
-    out_.period = j.value("period", 0.001);
+    out_.name = valueOr(j, "name", std::string());
+    out_.period = valueOr(j, "period", 0.001);
     if (j.contains("robot")) readRobot(*top, j["robot"]);
     readFragment(*top, "");
     expandInstances();
@@ -61,11 +75,13 @@ class Reader {
  private:
   const SourceFile* readFile(const std::string& path, const SourceFile* from,
                              const std::string& pointer) {
+    std::error_code ec;
+    const bool folder = fs::is_directory(path, ec);
     std::ifstream in(path, std::ios::binary);
     std::stringstream text;
-    if (in) text << in.rdbuf();
-    if (!in || in.bad()) {
-      const std::string why = fs::is_directory(path) ? "is a folder" : "cannot be read";
+    if (in && !folder) text << in.rdbuf();
+    if (folder || !in || in.bad()) {
+      const std::string why = folder ? "is a folder, not a descriptor" : "cannot be read";
       if (from != nullptr) {
         diags_.add(*from, pointer, "file \"" + path + "\" " + why);
       } else {
@@ -89,7 +105,10 @@ class Reader {
       return nullptr;
     }
     const SourceFile& file = sources_.files.back();
-    for (const auto& issue : file.doc.issues) diags_.add(file, issue.pointer, issue.message);
+    for (const auto& issue : file.doc.issues) {
+      diags_.addRaw(
+          {file.doc.file, issue.where.line, issue.where.column, issue.pointer, issue.message});
+    }
     return &file;
   }
 
@@ -136,11 +155,11 @@ class Reader {
 
   void robotVariables(const SourceFile& file) {
     const json& j = file.doc.value;
-    vars_["robot.name"] = j.value("name", std::string());
+    vars_["robot.name"] = valueOr(j, "name", std::string());
     vars_["robot.dir"] = canonical(file.dir);
-    vars_["robot.floating_base"] = j.value("floating_base", false);
-    vars_["robot.op_points"] = j.value("op_points", json::object());
-    vars_["robot.posture"] = j.value("posture", json::array());
+    vars_["robot.floating_base"] = valueOr(j, "floating_base", false);
+    vars_["robot.op_points"] = valueOr(j, "op_points", json::object());
+    vars_["robot.posture"] = valueOr(j, "posture", json::array());
     if (j.contains("model") && j["model"].is_string()) {
       const std::string model = resolvePath(j["model"].get<std::string>(), file.dir, root_);
       if (model.empty()) {
@@ -221,16 +240,23 @@ class Reader {
     }
   }
 
+  /// Entities whose name or type is not a string, or does not substitute, are left out (and
+  /// their name remembered) so that no error follows from a name the user never wrote.
   void entity(const Substituter& sub, const json& v, const Origin& at) {
-    if (!v.is_object() || !v.contains("name") || !v.contains("type")) {
-      if (v.is_object() && v.contains("name") && v["name"].is_string()) {
-        out_.broken.insert(v["name"].get<std::string>());
-      }
+    const std::string raw = valueOr(v, "name", std::string());
+    const std::size_t before = diags_.size();
+    if (!v.is_object() || !v.contains("name") || !v["name"].is_string() || !v.contains("type") ||
+        !v["type"].is_string()) {
+      if (!raw.empty()) out_.broken.insert(raw);
       return;
     }
     const std::string& r = at.pointer;
     EntityDecl d{at, sub.string(v["name"], r + "/name"), sub.string(v["type"], r + "/type")};
     if (v.contains("params")) d.params = sub.value(v["params"], r + "/params");
+    if (diags_.size() != before) {
+      out_.broken.insert(d.name.empty() ? raw : d.name);
+      return;
+    }
     out_.entities.push_back(std::move(d));
   }
 
@@ -282,7 +308,8 @@ void Reader::instantiate(const SourceFile& file, const std::string& pointer) {
     return;
   }
   Variables vars = vars_;
-  if (!bindArgs(file, pointer, it->second, inst.value("args", json::object()), vars)) return;
+  const json args = valueOr(inst, "args", json::object());
+  if (!it->second.body->is_object() || !bindArgs(file, pointer, it->second, args, vars)) return;
   const TemplateDef& def = it->second;
   Origin base{def.file, def.pointer, &file, pointer, name};
   items(*def.body, base, vars);
@@ -290,7 +317,9 @@ void Reader::instantiate(const SourceFile& file, const std::string& pointer) {
 
 bool Reader::bindArgs(const SourceFile& file, const std::string& pointer, const TemplateDef& def,
                       const json& args, Variables& vars) {
-  const json specs = def.body->value("args", json::object());
+  const json specs = valueOr(*def.body, "args", json::object());
+  const json& inst = file.doc.value.at(json::json_pointer(pointer));
+  const std::string argsPointer = inst.contains("args") ? pointer + "/args" : pointer;
   const std::size_t before = diags_.size();
   for (const auto& [key, unused] : args.items()) {
     if (!specs.contains(key)) {
@@ -305,11 +334,11 @@ bool Reader::bindArgs(const SourceFile& file, const std::string& pointer, const 
   for (const auto& [key, spec] : specs.items()) {
     const std::string argPointer = pointer + "/args/" + pointerToken(key);
     if (!args.contains(key)) {
-      if (spec.contains("default")) {
+      if (spec.is_object() && spec.contains("default")) {
         vars[key] = spec["default"];
       } else {
         diags_.add(
-            file, pointer,
+            file, argsPointer,
             "missing required arg \"" + key + "\" of template \"" + def.pointer.substr(11) + "\"");
       }
       continue;
@@ -318,7 +347,7 @@ bool Reader::bindArgs(const SourceFile& file, const std::string& pointer, const 
     validateSchema(spec, spec, args[key], argPointer, issues);
     for (const auto& i : issues) diags_.add(file, i.pointer, i.message);
     json value = args[key];
-    if (spec.value("format", "") == "path" && value.is_string()) {
+    if (valueOr(spec, "format", std::string()) == "path" && value.is_string()) {
       const std::string p = resolvePath(value.get<std::string>(), file.dir, root_);
       if (p.empty()) diags_.add(file, argPointer, "file " + value.dump() + " not found");
       if (!p.empty()) value = canonical(p);

@@ -63,7 +63,7 @@ TEST_F(Tutorial, ParameterCommands) {
     ip_->call("setCartMass", {Value(-1.0)});
     FAIL();
   } catch (const Error& e) {
-    EXPECT_STREQ(e.what(), "command IP.setCartMass: cart mass must be positive, got -1.000000");
+    EXPECT_STREQ(e.what(), "command IP.setCartMass: cart mass must be positive, got -1");
   }
   EXPECT_EQ(ip_->call("getCartMass", {}).asDouble(), 2.0);
   EXPECT_THROW(ip_->call("incr", {Value(0.0)}), Error);
