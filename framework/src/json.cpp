@@ -5,6 +5,7 @@
 
 #include "sot/error.hpp"
 #include "sot/graph.hpp"
+#include "sot/json_schema.hpp"
 #include "sot/pool.hpp"
 
 namespace sot {
@@ -17,36 +18,17 @@ namespace {
   throw Error(ErrorCode::InvalidArgument, what + ": " + message);
 }
 
-std::string describe(const json& j) {
-  switch (j.type()) {
-    case json::value_t::null:
-      return "null";
-    case json::value_t::boolean:
-      return "a boolean";
-    case json::value_t::string:
-      return "a string";
-    case json::value_t::array:
-      return "an array of " + std::to_string(j.size()) + " element(s)";
-    case json::value_t::object:
-      return "an object";
-    case json::value_t::number_float:
-      return "the number " + j.dump();
-    default:
-      return "the integer " + j.dump();
-  }
-}
-
 double number(const json& j, const std::string& what) {
-  if (!j.is_number()) bad(what, "expected a number, got " + describe(j));
+  if (!j.is_number()) bad(what, "expected a number, got " + describeJson(j));
   double d = j.get<double>();
   if (!std::isfinite(d)) bad(what, "non-finite numbers are not accepted");
   return d;
 }
 
 Vector vectorFrom(const json& j, Eigen::Index size, const std::string& what) {
-  if (!j.is_array()) bad(what, "expected an array of numbers, got " + describe(j));
+  if (!j.is_array()) bad(what, "expected an array of numbers, got " + describeJson(j));
   if (size >= 0 && static_cast<Eigen::Index>(j.size()) != size) {
-    bad(what, "expected a vector of size " + std::to_string(size) + ", got " + describe(j));
+    bad(what, "expected a vector of size " + std::to_string(size) + ", got " + describeJson(j));
   }
   Vector v(static_cast<Eigen::Index>(j.size()));
   for (std::size_t i = 0; i < j.size(); ++i) {
@@ -56,17 +38,17 @@ Vector vectorFrom(const json& j, Eigen::Index size, const std::string& what) {
 }
 
 Matrix matrixFrom(const json& j, const Shape& shape, const std::string& what) {
-  if (!j.is_array()) bad(what, "expected an array of rows, got " + describe(j));
+  if (!j.is_array()) bad(what, "expected an array of rows, got " + describeJson(j));
   auto rows = static_cast<Eigen::Index>(j.size());
   if (shape.rows >= 0 && rows != shape.rows) {
-    bad(what, "expected " + std::to_string(shape.rows) + " rows, got " + describe(j));
+    bad(what, "expected " + std::to_string(shape.rows) + " rows, got " + describeJson(j));
   }
   Eigen::Index cols =
       rows == 0 ? 0 : (j[0].is_array() ? static_cast<Eigen::Index>(j[0].size()) : -1);
-  if (cols < 0) bad(what + "/0", "expected a row (array of numbers), got " + describe(j[0]));
+  if (cols < 0) bad(what + "/0", "expected a row (array of numbers), got " + describeJson(j[0]));
   if (shape.cols >= 0 && rows > 0 && cols != shape.cols) {
     bad(what + "/0",
-        "expected a row of " + std::to_string(shape.cols) + " numbers, got " + describe(j[0]));
+        "expected a row of " + std::to_string(shape.cols) + " numbers, got " + describeJson(j[0]));
   }
   Matrix m(rows, cols);
   for (Eigen::Index r = 0; r < rows; ++r) {
@@ -108,10 +90,10 @@ json number(double d) { return std::isfinite(d) ? json(d) : json(nullptr); }
 Value valueFromJson(const json& j, ValueType type, const Shape& shape, const std::string& what) {
   switch (type) {
     case ValueType::Bool:
-      if (!j.is_boolean()) bad(what, "expected a boolean, got " + describe(j));
+      if (!j.is_boolean()) bad(what, "expected a boolean, got " + describeJson(j));
       return Value(j.get<bool>());
     case ValueType::Int:
-      if (!j.is_number_integer()) bad(what, "expected an integer, got " + describe(j));
+      if (!j.is_number_integer()) bad(what, "expected an integer, got " + describeJson(j));
       if (j.is_number_unsigned() && j.get<std::uint64_t>() > INT64_MAX) {
         bad(what, "integer out of range");
       }
@@ -119,7 +101,7 @@ Value valueFromJson(const json& j, ValueType type, const Shape& shape, const std
     case ValueType::Double:
       return Value(number(j, what));
     case ValueType::String:
-      if (!j.is_string()) bad(what, "expected a string, got " + describe(j));
+      if (!j.is_string()) bad(what, "expected a string, got " + describeJson(j));
       return Value(j.get<std::string>());
     case ValueType::Vector:
       return Value(vectorFrom(j, shape.rows, what));
@@ -128,7 +110,7 @@ Value valueFromJson(const json& j, ValueType type, const Shape& shape, const std
     case ValueType::Homogeneous:
       return Value(homogeneousFrom(j, what));
     case ValueType::List: {
-      if (!j.is_array()) bad(what, "expected an array, got " + describe(j));
+      if (!j.is_array()) bad(what, "expected an array, got " + describeJson(j));
       ValueList list;
       for (std::size_t i = 0; i < j.size(); ++i) {
         list.push_back(valueFromJsonGuess(j[i], what + "/" + std::to_string(i)));
@@ -136,7 +118,7 @@ Value valueFromJson(const json& j, ValueType type, const Shape& shape, const std
       return Value(std::move(list));
     }
     case ValueType::None:
-      if (!j.is_null()) bad(what, "expected null, got " + describe(j));
+      if (!j.is_null()) bad(what, "expected null, got " + describeJson(j));
       return Value();
   }
   bad(what, "unsupported type");
@@ -150,7 +132,7 @@ Value valueFromJsonGuess(const json& j, const std::string& what) {
   if (isNumberArray(j)) return valueFromJson(j, ValueType::Vector, {}, what);
   if (isMatrixArray(j)) return valueFromJson(j, ValueType::Matrix, {}, what);
   if (j.is_array()) return valueFromJson(j, ValueType::List, {}, what);
-  bad(what, "expected a value (boolean, number, string or array), got " + describe(j));
+  bad(what, "expected a value (boolean, number, string or array), got " + describeJson(j));
 }
 
 json valueToJson(const Value& v) {

@@ -6,6 +6,8 @@
 // status publication.
 #include <benchmark/benchmark.h>
 
+#include "collecting_reporter.hpp"
+
 #include <algorithm>
 #include <cstdio>
 #include <cstring>
@@ -18,6 +20,8 @@
 
 #include "feedback_controller.hpp"
 #include "inverted_pendulum.hpp"
+
+using sot::bench::CollectingReporter;
 
 namespace {
 
@@ -140,39 +144,6 @@ bool checkSameResult() {
   });
 }
 
-/// Console output plus the CPU time per iteration (ns) of every run, by benchmark name.
-class CollectingReporter : public benchmark::ConsoleReporter {
- public:
-  CollectingReporter() : ConsoleReporter(OO_Tabular) {}
-  void ReportRuns(const std::vector<Run>& reports) override {
-    ConsoleReporter::ReportRuns(reports);
-    for (const Run& r : reports) {
-      if (r.error_occurred) continue;
-      const double ns =
-          r.GetAdjustedCPUTime() / benchmark::GetTimeUnitMultiplier(r.time_unit) * 1e9;
-      if (r.run_type == Run::RT_Iteration) {
-        runs_[r.run_name.function_name].push_back(ns);
-      } else if (r.aggregate_name == "median") {
-        medians_[r.run_name.function_name] = ns;
-      }
-    }
-  }
-  /// Median over repetitions (also with --benchmark_report_aggregates_only); negative when the
-  /// benchmark did not run.
-  double ns(const std::string& name) const {
-    if (auto m = medians_.find(name); m != medians_.end()) return m->second;
-    auto it = runs_.find(name);
-    if (it == runs_.end()) return -1.0;
-    std::vector<double> v = it->second;
-    std::sort(v.begin(), v.end());
-    return v[v.size() / 2];
-  }
-
- private:
-  std::map<std::string, std::vector<double>> runs_;
-  std::map<std::string, double> medians_;
-};
-
 void printSummary(const CollectingReporter& rep) {
   std::printf(
       "\nPer tick, batch of %lld ticks (CPU time, median of repetitions). Overhead = runtime - "
@@ -181,11 +152,11 @@ void printSummary(const CollectingReporter& rep) {
   std::printf("%-11s %-9s %10s %10s %8s %10s\n", "graph", "timing", "direct ns", "runtime ns",
               "ratio", "overhead");
   for (Shape shape : {Shape::Empty, Shape::Pendulum, Shape::Pendulums50}) {
-    const double direct = rep.ns(directName(shape)) / kBatch;
+    const double direct = rep.median(directName(shape)) / kBatch;
     if (direct <= 0.0) continue;
     for (auto timing :
          {sot::BatchTiming::None, sot::BatchTiming::Wall, sot::BatchTiming::WallAndCpu}) {
-      const double runtime = rep.ns(runtimeName(shape, timing)) / kBatch;
+      const double runtime = rep.median(runtimeName(shape, timing)) / kBatch;
       if (runtime <= 0.0) continue;
       std::printf("%-11s %-9s %10.1f %10.1f %7.2fx %10.1f\n", shapeName(shape), timingName(timing),
                   direct, runtime, runtime / direct, runtime - direct);
