@@ -2,6 +2,7 @@
 
 #include <charconv>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 
 namespace sot {
@@ -333,7 +334,64 @@ std::string JsonDocument::format(const std::string& pointer, const std::string& 
          (pointer.empty() ? "/" : pointer) + ": " + message;
 }
 
+namespace {
+
+/// Length of the UTF-8 sequence starting at text[i] (RFC 3629: no overlongs, no surrogates, at
+/// most U+10FFFF), or 0 when it is not one.
+std::size_t utf8Length(std::string_view text, std::size_t i) {
+  const auto b = [&](std::size_t k) {
+    return i + k < text.size() ? static_cast<unsigned char>(text[i + k]) : 0u;
+  };
+  const auto cont = [&](std::size_t k) { return (b(k) & 0xC0u) == 0x80u; };
+  const unsigned c = b(0);
+  if (c < 0x80) return 1;
+  if (c >= 0xC2 && c <= 0xDF) return cont(1) ? 2 : 0;
+  if (c >= 0xE0 && c <= 0xEF) {
+    const bool ok =
+        cont(1) && cont(2) && !(c == 0xE0 && b(1) < 0xA0) && !(c == 0xED && b(1) > 0x9F);
+    return ok ? 3 : 0;
+  }
+  if (c >= 0xF0 && c <= 0xF4) {
+    const bool ok =
+        cont(1) && cont(2) && cont(3) && !(c == 0xF0 && b(1) < 0x90) && !(c == 0xF4 && b(1) > 0x8F);
+    return ok ? 4 : 0;
+  }
+  return 0;
+}
+
+/// JSON text is UTF-8 without a byte-order mark (RFC 8259 section 8.1).
+void checkEncoding(std::string_view text, const std::string& file) {
+  if (text.substr(0, 3) == "\xEF\xBB\xBF") {
+    throw JsonSyntaxError(file +
+                              ":1:1: a UTF-8 byte-order mark is not allowed; save the file "
+                              "without it",
+                          {1, 1});
+  }
+  int line = 1;
+  int column = 1;
+  for (std::size_t i = 0; i < text.size();) {
+    const std::size_t n = utf8Length(text, i);
+    if (n == 0) {
+      char hex[8];
+      std::snprintf(hex, sizeof hex, "0x%02X", static_cast<unsigned char>(text[i]));
+      throw JsonSyntaxError(file + ":" + std::to_string(line) + ":" + std::to_string(column) +
+                                ": invalid UTF-8 byte " + hex + " (JSON text must be UTF-8)",
+                            {line, column});
+    }
+    if (text[i] == '\n') {
+      ++line;
+      column = 1;
+    } else {
+      ++column;
+    }
+    i += n;
+  }
+}
+
+}  // namespace
+
 JsonDocument parseJsonDocument(std::string_view text, const std::string& file, int maxDepth) {
+  checkEncoding(text, file);
   JsonDocument doc;
   doc.file = file;
   Reader(text, doc, maxDepth).run();

@@ -39,8 +39,11 @@ void Scheduler::visit(SignalBase* s, std::vector<SignalBase*>& path) {
     }
     if (s->source() != nullptr) visit(s->source(), path);
   } else if (s->hasFunction()) {
-    // Outputs set constant stay listed (update() skips them): restoreCallback needs no compile.
-    for (SignalBase* dep : s->dependencies()) visit(dep, path);
+    // An output set constant needs none of its inputs; it stays listed (update() skips it), and
+    // after restoreCallback() its inputs are read lazily until the next compile() checks them.
+    if (s->status() != SignalStatus::Constant) {
+      for (SignalBase* dep : s->dependencies()) visit(dep, path);
+    }
     order_.push_back(s);
   }
   path.pop_back();

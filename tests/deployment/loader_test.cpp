@@ -164,6 +164,44 @@ TEST_F(DeploymentTest, AComponentThatRefusesItsConfigurationIsNamed) {
   EXPECT_NE(d[0].message.find("cart mass must be positive"), std::string::npos) << d[0].message;
 }
 
+TEST_F(DeploymentTest, AMissingFileIsReportedAloneWithoutFollowOnErrors) {
+  const std::string top = write("top.json", R"({"name": "t", "robot": "robots/none.json",
+    "entities": [{"name": "c", "type": "FeedbackController"}],
+    "plugs": [{"from": "robot.state", "to": "c.state"}]})");
+  const auto d = errorsOf(top);
+  ASSERT_EQ(d.size(), 1u) << listed(d);
+  EXPECT_EQ(d[0].pointer, "/robot");
+  EXPECT_NE(d[0].message.find("not found"), std::string::npos);
+}
+
+TEST_F(DeploymentTest, AFileIncludedTwiceBringsItsContentOnce) {
+  write(
+      "common.json",
+      R"({"plugins": ["tutorial"], "entities": [{"name": "shared", "type": "InvertedPendulum"}]})");
+  write("x.json", R"({"include": ["common.json"]})");
+  write("y.json", R"({"include": ["common.json"]})");
+  const std::string top = write("top.json", R"({"name": "t", "include": ["x.json", "y.json"]})");
+  EXPECT_EQ(loader_.loadFile(top)->pool.size(), 1u);
+}
+
+TEST_F(DeploymentTest, AnOutputSetConstantNeedsNoneOfItsInputs) {
+  const std::string top = write("top.json", R"({"name": "t", "plugins": ["tutorial"],
+    "entities": [{"name": "robot", "type": "InvertedPendulum"}, {"name": "c", "type": "FeedbackController"}],
+    "plugs": [{"from": "c.force", "to": "robot.force"}],
+    "set": {"c.force": 0.5}})");
+  auto g = loader_.loadFile(top);
+  ASSERT_TRUE(g->scheduler.tick(0, g->period)) << g->scheduler.fault();
+  EXPECT_EQ(g->pool.signal("robot.force").peek().asDouble(), 0.5);
+}
+
+TEST_F(DeploymentTest, APeriodBelowTenMicrosecondsIsRefused) {
+  const std::string top = write("top.json", "{\n  \"name\": \"t\",\n  \"period\": 1e-9\n}");
+  const auto d = errorsOf(top);
+  ASSERT_EQ(d.size(), 1u) << listed(d);
+  EXPECT_EQ(d[0].text(),
+            top + ":3:3: /period: must be at least 1e-05 s (a 100 kHz loop), got 1e-09");
+}
+
 TEST_F(DeploymentTest, EvaluatedSignalsJoinTheSchedule) {
   const std::string path = write("e.json", R"({"name": "e", "plugins": ["tutorial"],
     "entities": [{"name": "c", "type": "FeedbackController"}],

@@ -106,7 +106,8 @@ std::vector<std::string> lines(const std::string& text) {
   return out;
 }
 
-/// Reads "FILE:LINE:COL: POINTER: MESSAGE" (POINTER empty or starting with '/').
+/// Reads "FILE:LINE:COL: POINTER: MESSAGE" (POINTER starting with '/'; the root, "", is
+/// written "/").
 bool parseLine(const std::string& line, sot::Diagnostic& d) {
   static const std::regex kLine("^(.+?):([0-9]+):([0-9]+): (|/.*?): (.+)$");
   std::smatch m;
@@ -114,7 +115,7 @@ bool parseLine(const std::string& line, sot::Diagnostic& d) {
   d.file = m[1];
   d.line = std::stoi(m[2]);
   d.column = std::stoi(m[3]);
-  d.pointer = m[4];
+  d.pointer = m[4] == "/" ? std::string() : std::string(m[4]);
   d.message = m[5];
   return true;
 }

@@ -85,5 +85,31 @@ TEST_F(DeploymentTest, DollarDollarBraceIsALiteral) {
   EXPECT_FALSE(hasDiagnostic(d, "/instances/0", "unknown variable"));
 }
 
+TEST_F(DeploymentTest, TemplateDefaultsMustFitTheirArgAndArgSchemasAreChecked) {
+  const std::string top = write("top.json", R"({"name": "t", "plugins": ["tutorial"],
+  "templates": {"x": {
+    "args": {"r": {"type": "integer", "minimum": 0, "default": "zz"},
+             "q": {"type": "string", "defualt": "q"}},
+    "entities": [{"name": "p${r}", "type": "InvertedPendulum"}]}},
+  "instances": [{"template": "x", "args": {"q": "a"}}]})");
+  const auto d = errorsOf(top);
+  EXPECT_TRUE(hasDiagnostic(d, "/templates/x/args/r/default", "expected an integer, got a string"))
+      << listed(d);
+  EXPECT_TRUE(hasDiagnostic(d, "/templates/x/args/q/defualt",
+                            "unknown key \"defualt\" (did you mean \"default\"?)"));
+}
+
+TEST_F(DeploymentTest, PluginNamesTakeVariablesAndASignalIsSetOnce) {
+  const std::string top = write("top.json", R"({"name": "t",
+  "templates": {"x": {"args": {"lib": {"type": "string"}}, "plugins": ["${lib}"],
+                      "entities": [{"name": "c", "type": "FeedbackController"}],
+                      "set": {"c.gain": [1, 2, 3, 4]}}},
+  "instances": [{"template": "x", "args": {"lib": "tutorial"}}],
+  "set": {"c.gain": [4, 3, 2, 1], "c.state": [0, 0, 0, 0]}})");
+  const auto d = errorsOf(top);
+  ASSERT_EQ(d.size(), 1u) << listed(d);
+  EXPECT_NE(d[0].message.find("\"c.gain\" is already set at"), std::string::npos) << d[0].text();
+}
+
 }  // namespace
 }  // namespace sot::test

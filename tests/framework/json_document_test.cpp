@@ -62,6 +62,22 @@ TEST(JsonDocument, KeysAreEscapedInPointers) {
   EXPECT_EQ(pointerToken("a/b~"), "a~1b~0");
 }
 
+TEST(JsonDocument, RefusesTextThatIsNotUtf8) {
+  EXPECT_EQ(syntaxError("{\"a\":\n \"j\xff\"}"),
+            "d.json:2:4: invalid UTF-8 byte 0xFF (JSON text must be UTF-8)");
+  EXPECT_EQ(syntaxError("[\"caf\xe9\"]"),
+            "d.json:1:6: invalid UTF-8 byte 0xE9 (JSON text must be UTF-8)");
+  // An overlong encoding of '/' and a UTF-16 surrogate written in UTF-8.
+  EXPECT_EQ(syntaxError("[\"\xc0\xaf\"]"),
+            "d.json:1:3: invalid UTF-8 byte 0xC0 (JSON text must be UTF-8)");
+  EXPECT_EQ(syntaxError("[\"\xed\xa0\x80\"]"),
+            "d.json:1:3: invalid UTF-8 byte 0xED (JSON text must be UTF-8)");
+  EXPECT_EQ(syntaxError("\xef\xbb\xbf{}"),
+            "d.json:1:1: a UTF-8 byte-order mark is not allowed; save the file without it");
+  EXPECT_NO_THROW(
+      sot::parseJsonDocument("[\"h\xc3\xa9 \xe2\x82\xac \xf0\x9f\x98\x80\"]", "d.json"));
+}
+
 TEST(JsonDocument, SyntaxErrorsNamePlaceAndProblem) {
   EXPECT_EQ(syntaxError("{\"a\": 1,}"), "d.json:1:9: expected a key in double quotes, got '}'");
   EXPECT_EQ(syntaxError("[1 2]"), "d.json:1:4: expected ',' or ']' in an array, got '2'");

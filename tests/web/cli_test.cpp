@@ -91,6 +91,7 @@ TEST(SotCli, HelpAndUsageErrors) {
   EXPECT_NE(top.out.find("exit codes"), std::string::npos);
   EXPECT_EQ(sot({}).exitCode, 64);
   EXPECT_EQ(sot({"frobnicate"}).exitCode, 64);
+  EXPECT_EQ(sot({"help", "frobnicate"}).exitCode, 64);
   const auto badTicks = sot({"run", kPendulum, "--ticks", "ten"});
   EXPECT_EQ(badTicks.exitCode, 64);
   EXPECT_NE(badTicks.err.find("--ticks expects a non-negative integer, got 'ten'"),

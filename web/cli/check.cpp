@@ -1,4 +1,6 @@
+#include <cerrno>
 #include <cstdio>
+#include <cstring>
 #include <nlohmann/json.hpp>
 #include <sot/graph.hpp>
 #include <sot/json.hpp>
@@ -31,13 +33,18 @@ Exit 0 on success, 2 when the deployment does not validate, 64 on a wrong comman
 /// The one positional argument of a command, or a usage error.
 std::string deploymentArg(const Options& o, const char* command) {
   if (o.positional.size() != 1) {
-    throw UsageError(std::string("sot ") + command + " takes one DEPLOYMENT.json (see sot " +
-                     command + " --help)");
+    throw UsageError(std::string("expected one DEPLOYMENT.json (see sot ") + command + " --help)");
   }
   return o.positional.front();
 }
 
 }  // namespace
+
+int flushed(const char* command) {
+  if (std::fflush(stdout) == 0 && std::ferror(stdout) == 0) return kOk;
+  std::fprintf(stderr, "sot %s: cannot write the output: %s\n", command, std::strerror(errno));
+  return kFailure;
+}
 
 std::unique_ptr<Graph> Session::load(const std::string& path) {
   try {
@@ -84,7 +91,7 @@ int graphCommand(const std::vector<std::string>& args) {
     if (format == "descriptor") {
       std::fputs(exportDescriptor(*graph, session.factory).c_str(), stdout);
     }
-    return kOk;
+    return flushed("graph");
   } catch (const UsageError& e) {
     std::fprintf(stderr, "sot graph: %s\n", e.what());
     return kUsage;

@@ -34,6 +34,11 @@ environment:
 )";
 
 int help(const std::string& command) {
+  if (!command.empty() && command != "run" && command != "check" && command != "graph") {
+    std::fprintf(stderr, "sot help: unknown command '%s' (commands: run, check, graph)\n",
+                 command.c_str());
+    return sot::cli::kUsage;
+  }
   if (command == "run" || command == "check" || command == "graph") {
     std::vector<std::string> args{"--help"};
     if (command == "run") return sot::cli::runCommand(args);
@@ -44,10 +49,7 @@ int help(const std::string& command) {
   return sot::cli::kOk;
 }
 
-}  // namespace
-
-int main(int argc, char** argv) {
-  std::vector<std::string> args(argv + 1, argv + argc);
+int dispatch(std::vector<std::string> args) {
   if (args.empty()) {
     std::fputs(kHelp, stderr);
     return sot::cli::kUsage;
@@ -67,4 +69,16 @@ int main(int argc, char** argv) {
   std::fprintf(stderr, "sot: unknown command '%s' (commands: run, check, graph, help)\n",
                command.c_str());
   return sot::cli::kUsage;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  try {
+    return dispatch(std::vector<std::string>(argv + 1, argv + argc));
+  } catch (const std::exception& e) {
+    // Every expected error is reported where it happens; this is the last line of defence.
+    std::fprintf(stderr, "sot: internal error: %s\n", e.what());
+    return sot::cli::kFailure;
+  }
 }

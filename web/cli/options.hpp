@@ -33,6 +33,9 @@ struct UsageError : std::runtime_error {
 Options parseOptions(const std::vector<std::string>& args, const std::vector<std::string>& flags,
                      const std::vector<std::string>& valued);
 
+/// Flushes stdout; kOk, or kFailure after saying on stderr that the output could not be written.
+int flushed(const char* command);
+
 int runCommand(const std::vector<std::string>& args);
 int checkCommand(const std::vector<std::string>& args);
 int graphCommand(const std::vector<std::string>& args);

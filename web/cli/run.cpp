@@ -26,8 +26,9 @@ the JSON lines below. --port, --bind and --token are accepted for the API server
 Batch (--ticks N): no wall clock; computes ticks 0 to N-1 as fast as possible and prints, after
 each, one JSON line
   {"tick": k, "time": t, "values": {"ent.sig": value, ...}}
-for the signals named by --print (computed at every tick). The same deployment gives the same
-bytes on every run.
+for the signals named by --print (computed at every tick): the values once tick k is computed,
+time being k * period (a stored state is already integrated over tick k). The same deployment
+gives the same bytes on every run.
 
 Exit 0 on success, 1 when a component fault stopped the run, 2 when the deployment does not
 validate, 64 on a wrong command line (an unknown --print signal included).
@@ -108,7 +109,7 @@ int batch(std::unique_ptr<Graph> graph, const Options& o) {
                  st.fault.data());
     return kFailure;
   }
-  return std::fflush(stdout) == 0 ? kOk : kFailure;
+  return flushed("run");
 }
 
 void drainLog(Runtime& runtime) {
@@ -164,7 +165,7 @@ int realTime(std::unique_ptr<Graph> graph, const Options& o) {
   while (sigtimedwait(&stopSignals, nullptr, &wait) < 0) {
     drainLog(runtime);
     const auto now = Clock::now();
-    if (!printed.empty() && now >= nextPrint) {
+    if (!printed.empty() && now >= nextPrint && runtime.status().tick > 0) {
       nextPrint += std::chrono::seconds(1);
       const std::string line = runtime.execute(
           [&](Graph&) { return tickLine(runtime.status().tick - 1, period, printed); });
@@ -190,7 +191,7 @@ int runCommand(const std::vector<std::string>& args) {
       return kOk;
     }
     if (o.positional.size() != 1) {
-      throw UsageError("sot run takes one DEPLOYMENT.json (see sot run --help)");
+      throw UsageError("expected one DEPLOYMENT.json (see sot run --help)");
     }
     Session session;
     auto graph = session.load(o.positional.front());

@@ -80,7 +80,7 @@ void Builder::createEntities(const Descriptor& d, Graph& g) {
     try {
       Pool::checkName(e.name);
     } catch (const Error& err) {
-      diags_.add(e.at, "/name", err.what());
+      if (!diags_.has(e.at, "/name")) diags_.add(e.at, "/name", err.what());
       continue;
     }
     if (!factory_.has(e.type)) {
@@ -152,16 +152,19 @@ Entity* Builder::findEntity(const Graph& g, const Origin& o, const std::string& 
   std::vector<std::string> known;
   for (const Entity* e : g.pool.entities()) known.push_back(e->name());
   const std::string close = closestMatch(name, known);
+  std::string list;
+  for (const auto& k : known) list += (list.empty() ? "" : ", ") + k;
   diags_.add(o, sub,
              "unknown entity \"" + name + "\"" +
-                 (close.empty() ? "" : " (did you mean \"" + close + "\"?)"));
+                 (close.empty() ? "" : " (did you mean \"" + close + "\"?)") +
+                 "; entities: " + (list.empty() ? "none" : list));
   return nullptr;
 }
 
 SignalBase* Builder::find(const Graph& g, const Origin& o, const std::string& sub,
                           const std::string& path) {
   const std::size_t dot = path.find('.');
-  if (dot == std::string::npos || dot == 0 || dot + 1 == path.size()) {
+  if (dot == std::string::npos || dot == 0 || dot + 1 == path.size() || path[dot + 1] == '.') {
     if (!diags_.has(o, sub)) diags_.add(o, sub, "expected \"entity.signal\", got \"" + path + "\"");
     return nullptr;
   }
@@ -213,6 +216,13 @@ void Builder::plug(const PlugDecl& p, Graph& g) {
 void Builder::set(const SetDecl& s, Graph& g) {
   SignalBase* sig = find(g, s.at, "", s.signal);
   if (sig == nullptr) return;
+  if (auto [it, fresh] = setSignals_.emplace(s.signal, &s); !fresh) {
+    diags_.add(s.at, "",
+               "\"" + s.signal + "\" is already set at " +
+                   at(*it->second->at.file, it->second->at.pointer) +
+                   "; a signal takes one value (through includes and templates too)");
+    return;
+  }
   if (auto it = pluggedInputs_.find(s.signal); it != pluggedInputs_.end()) {
     diags_.add(s.at, "",
                "\"" + s.signal + "\" is plugged at " +

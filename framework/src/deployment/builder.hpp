@@ -40,6 +40,7 @@ class Builder {
   std::set<std::string> failed_;
   std::map<std::string, const EntityDecl*> declared_;
   std::map<std::string, const PlugDecl*> pluggedInputs_;
+  std::map<std::string, const SetDecl*> setSignals_;
 };
 
 }  // namespace sot::deployment

@@ -96,6 +96,9 @@ struct Descriptor {
   std::vector<SignalDecl> evaluate;
   /// Entities named but too malformed to read (already reported).
   std::set<std::string> broken;
+  /// A file could not be read or parsed: what it held is unknown, so checks that depend on the
+  /// whole deployment (types, plugs, the schedule) would only report its absence again.
+  bool incomplete = false;
 };
 
 /// The files a descriptor was read from; they back every Origin.

@@ -6,8 +6,9 @@
 namespace sot {
 
 std::string Diagnostic::text() const {
-  return file + ":" + std::to_string(line) + ":" + std::to_string(column) + ": " + pointer + ": " +
-         message;
+  // The root's pointer is "", written "/" so that every line has the same shape.
+  return file + ":" + std::to_string(line) + ":" + std::to_string(column) + ": " +
+         (pointer.empty() ? "/" : pointer) + ": " + message;
 }
 
 namespace {

@@ -28,6 +28,7 @@ std::unique_ptr<Graph> DeploymentLoader::load(const std::string& path, const std
   deployment::Diagnostics diags;
   const deployment::Descriptor d =
       deployment::readDescriptor(path, text, baseDir, root_, sources, diags);
+  if (d.incomplete) throw DeploymentError(diags.take());
   auto graph = deployment::Builder(factory_, plugins_, root_, diags).build(d);
   if (!diags.empty()) throw DeploymentError(diags.take());
   return graph;

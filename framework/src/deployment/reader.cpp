@@ -1,3 +1,4 @@
+#include <cerrno>
 #include <filesystem>
 #include <fstream>
 #include <set>
@@ -53,6 +54,9 @@ std::string canonical(const std::string& path) {
   return ec ? path : p.string();
 }
 
+/// Below this, the loop would do nothing but count overruns.
+constexpr double kMinPeriod = 1e-5;
+
 class Reader {
  public:
   Reader(const std::string& root, Sources& sources, Diagnostics& diags)
@@ -60,12 +64,18 @@ class Reader {
 
   Descriptor readTop(const std::string& path, const std::string* text, const std::string& dir) {
     const SourceFile* top = text ? parse(*text, path, dir) : readFile(path, nullptr, "");
-    if (top == nullptr) return std::move(out_);
-    if (!validate(*top, FileKind::Top)) return std::move(out_);
+    if (top == nullptr || !validate(*top, FileKind::Top)) {
+      out_.incomplete = true;
+      return std::move(out_);
+    }
     if (text == nullptr) stack_.push_back(canonical(path));
     const json& j = top->doc.value;
     out_.name = valueOr(j, "name", std::string());
     out_.period = valueOr(j, "period", 0.001);
+    if (out_.period > 0 && out_.period < kMinPeriod) {
+      diags_.add(*top, "/period",
+                 "must be at least 1e-05 s (a 100 kHz loop), got " + json(out_.period).dump());
+    }
     if (j.contains("robot")) readRobot(*top, j["robot"]);
     readFragment(*top, "");
     expandInstances();
@@ -78,14 +88,17 @@ class Reader {
     std::error_code ec;
     const bool folder = fs::is_directory(path, ec);
     std::ifstream in(path, std::ios::binary);
+    if (!in) ec = std::error_code(errno, std::generic_category());
     std::stringstream text;
     if (in && !folder) text << in.rdbuf();
     if (folder || !in || in.bad()) {
-      const std::string why = folder ? "is a folder, not a descriptor" : "cannot be read";
+      const std::string why =
+          folder ? "is a folder, not a descriptor" : "cannot be read: " + ec.message();
+      out_.incomplete = true;
       if (from != nullptr) {
         diags_.add(*from, pointer, "file \"" + path + "\" " + why);
       } else {
-        diags_.addRaw({path, 0, 0, "", "file " + why});
+        diags_.addRaw({path, 1, 1, "", "file " + why});
       }
       return nullptr;
     }
@@ -102,6 +115,7 @@ class Reader {
       std::size_t cut = what.find(": ", prefix.size());
       const std::string message = cut == std::string::npos ? what : what.substr(cut + 2);
       diags_.addRaw({label, e.where().line, e.where().column, "", "invalid JSON: " + message});
+      out_.incomplete = true;
       return nullptr;
     }
     const SourceFile& file = sources_.files.back();
@@ -119,7 +133,16 @@ class Reader {
                           : schema.at(json::json_pointer(std::string(defName(kind)).substr(1)));
     std::vector<SchemaIssue> issues;
     bool ok = validateSchema(schema, def, file.doc.value, "", issues);
-    for (const auto& i : issues) diags_.add(file, i.pointer, i.message);
+    for (const auto& i : issues) {
+      std::string message = i.message;
+      for (const char* key : {"name", "period", "robot"}) {
+        if (kind == FileKind::Include && i.pointer == std::string("/") + key) {
+          message = std::string("an included file cannot set \"") + key +
+                    "\"; only the top-level descriptor does";
+        }
+      }
+      diags_.add(file, i.pointer, message);
+    }
     // A value of the wrong shape at the top makes the rest unreadable; other issues are local.
     return ok || file.doc.value.is_object();
   }
@@ -128,6 +151,7 @@ class Reader {
                FileKind kind) {
     const std::string resolved = resolvePath(path, from.dir, root_);
     if (resolved.empty()) {
+      out_.incomplete = true;
       diags_.add(from, pointer,
                  "file \"" + path + "\" not found (looked in " + from.dir +
                      " and in the project root " + root_ + ")");
@@ -141,8 +165,14 @@ class Reader {
       diags_.add(from, pointer, "include cycle: " + chain + fs::path(key).filename().string());
       return;
     }
+    // A file included twice (a diamond) brings its content once, as a plugin loads once.
+    if (!included_.insert(key).second) return;
     const SourceFile* file = readFile(resolved, &from, pointer);
-    if (file == nullptr || !validate(*file, kind)) return;
+    if (file == nullptr) return;
+    if (!validate(*file, kind)) {
+      out_.incomplete = true;
+      return;
+    }
     stack_.push_back(key);
     if (kind == FileKind::Robot) robotVariables(*file);
     readFragment(*file, "");
@@ -163,7 +193,9 @@ class Reader {
     if (j.contains("model") && j["model"].is_string()) {
       const std::string model = resolvePath(j["model"].get<std::string>(), file.dir, root_);
       if (model.empty()) {
-        diags_.add(file, "/model", "file " + j["model"].dump() + " not found");
+        diags_.add(file, "/model",
+                   "file " + j["model"].dump() + " not found (looked in " + file.dir +
+                       " and in the project root " + root_ + ")");
       }
       vars_["robot.model"] = model.empty() ? j["model"].get<std::string>() : canonical(model);
     }
@@ -212,19 +244,23 @@ class Reader {
       diags_.add(where, ptr, msg);
     });
     forEach(j, "plugins", base, [&](const json& v, const Origin& at) {
-      if (v.is_string()) out_.plugins.push_back({at, v.get<std::string>()});
+      if (v.is_string()) out_.plugins.push_back({at, sub.string(v, at.pointer)});
     });
     forEach(j, "entities", base, [&](const json& v, const Origin& at) { entity(sub, v, at); });
     forEach(j, "plugs", base, [&](const json& v, const Origin& at) { plug(sub, v, at); });
     forEach(j, "commands", base, [&](const json& v, const Origin& at) { command(sub, v, at); });
     forEach(j, "evaluate", base, [&](const json& v, const Origin& at) {
-      if (v.is_string()) out_.evaluate.push_back({at, sub.string(v, at.pointer)});
+      const std::size_t before = diags_.size();
+      std::string signal = v.is_string() ? sub.string(v, at.pointer) : std::string();
+      if (v.is_string() && diags_.size() == before) out_.evaluate.push_back({at, signal});
     });
     if (auto s = j.find("set"); s != j.end() && s->is_object()) {
       for (const auto& [key, value] : s->items()) {
         Origin at = base;
         at.pointer += "/set/" + pointerToken(key);
-        out_.sets.push_back({at, sub.string(json(key), at.pointer), sub.value(value, at.pointer)});
+        const std::size_t before = diags_.size();
+        SetDecl d{at, sub.string(json(key), at.pointer), sub.value(value, at.pointer)};
+        if (diags_.size() == before) out_.sets.push_back(std::move(d));
       }
     }
   }
@@ -263,16 +299,19 @@ class Reader {
   void plug(const Substituter& sub, const json& v, const Origin& at) {
     if (!v.is_object() || !v.contains("from") || !v.contains("to")) return;
     const std::string& r = at.pointer;
-    out_.plugs.push_back({at, sub.string(v["from"], r + "/from"), sub.string(v["to"], r + "/to")});
+    const std::size_t before = diags_.size();
+    PlugDecl d{at, sub.string(v["from"], r + "/from"), sub.string(v["to"], r + "/to")};
+    if (diags_.size() == before) out_.plugs.push_back(std::move(d));
   }
 
   void command(const Substituter& sub, const json& v, const Origin& at) {
     if (!v.is_object() || !v.contains("entity") || !v.contains("command")) return;
     const std::string& r = at.pointer;
+    const std::size_t before = diags_.size();
     CommandDecl d{at, sub.string(v["entity"], r + "/entity"),
                   sub.string(v["command"], r + "/command")};
     if (v.contains("args")) d.args = sub.value(v["args"], r + "/args");
-    out_.commands.push_back(std::move(d));
+    if (diags_.size() == before && d.args.is_array()) out_.commands.push_back(std::move(d));
   }
 
   void expandInstances() {
@@ -289,6 +328,7 @@ class Reader {
   Descriptor out_;
   Variables vars_;
   std::vector<std::string> stack_;
+  std::set<std::string> included_;
   std::map<std::string, TemplateDef> templates_;
   std::vector<std::pair<const SourceFile*, std::string>> pending_;
 };
@@ -335,6 +375,12 @@ bool Reader::bindArgs(const SourceFile& file, const std::string& pointer, const 
     const std::string argPointer = pointer + "/args/" + pointerToken(key);
     if (!args.contains(key)) {
       if (spec.is_object() && spec.contains("default")) {
+        std::vector<SchemaIssue> issues;
+        const std::string at = def.pointer + "/args/" + pointerToken(key) + "/default";
+        validateSchema(spec, spec, spec["default"], at, issues);
+        for (const auto& i : issues) {
+          diags_.add(*def.file, i.pointer, i.message + " (the default does not fit its arg)");
+        }
         vars[key] = spec["default"];
       } else {
         diags_.add(
