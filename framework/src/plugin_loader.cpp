@@ -1,7 +1,10 @@
 #include "sot/plugin_loader.hpp"
 
+#include <dirent.h>
 #include <dlfcn.h>
 #include <sys/stat.h>
+
+#include <set>
 
 #include <cstdlib>
 #include <cstring>
@@ -78,6 +81,23 @@ std::string PluginLoader::find(const std::string& plugin) const {
     if (!file.empty()) return file;
   }
   return {};
+}
+
+std::vector<std::string> PluginLoader::available() const {
+  std::set<std::string> names;
+  for (const std::string& dir : path_) {
+    DIR* d = ::opendir(dir.c_str());
+    if (d == nullptr) continue;
+    while (const dirent* e = ::readdir(d)) {
+      const std::string file = e->d_name;
+      const std::size_t n = file.size();
+      if (n > 7 && file.compare(0, 4, "sot_") == 0 && file.compare(n - 3, 3, ".so") == 0) {
+        names.insert(file.substr(4, n - 7));
+      }
+    }
+    ::closedir(d);
+  }
+  return {names.begin(), names.end()};
 }
 
 std::vector<std::string> PluginLoader::loaded() const {

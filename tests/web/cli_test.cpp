@@ -80,8 +80,32 @@ TEST(SotCli, GraphPrintsDotJsonAndTheDescriptor) {
   EXPECT_EQ(nlohmann::json::parse(desc.out)["name"], "pendulum");
 }
 
+TEST(SotCli, TypesAndDescribeDocumentWhatPluginsProvide) {
+  const auto types = sot({"types"});
+  ASSERT_EQ(types.exitCode, 0) << types.err;
+  EXPECT_NE(types.out.find("InvertedPendulum"), std::string::npos) << types.out;
+  EXPECT_NE(types.out.find("FeedbackController"), std::string::npos);
+  const auto text = sot({"describe", "InvertedPendulum"});
+  ASSERT_EQ(text.exitCode, 0) << text.err;
+  // Params in declaration order, with their defaults and ranges; then the upstream listings.
+  EXPECT_LT(text.out.find("cart_mass"), text.out.find("pendulum_mass"));
+  EXPECT_LT(text.out.find("pendulum_mass"), text.out.find("length "));
+  EXPECT_NE(text.out.find("> 0"), std::string::npos) << text.out;
+  EXPECT_NE(text.out.find("signal list"), std::string::npos);
+  EXPECT_NE(text.out.find("setCartMass"), std::string::npos);
+  const auto json = sot({"describe", "FeedbackController", "--json"});
+  ASSERT_EQ(json.exitCode, 0) << json.err;
+  const auto j = nlohmann::json::parse(json.out);
+  EXPECT_EQ(j["type"], "FeedbackController");
+  EXPECT_EQ(j["plugin"], "tutorial");
+  EXPECT_TRUE(j["params"]["properties"].empty());
+  EXPECT_EQ(j["signals"].size(), 3u);
+  EXPECT_EQ(sot({"describe", "Nope"}).exitCode, 1);
+  EXPECT_EQ(sot({"types", "--plugin", "nosuch"}).exitCode, 1);
+}
+
 TEST(SotCli, HelpAndUsageErrors) {
-  for (const char* cmd : {"run", "check", "graph"}) {
+  for (const char* cmd : {"run", "check", "graph", "types", "describe"}) {
     const auto h = sot({cmd, "--help"});
     EXPECT_EQ(h.exitCode, 0) << cmd;
     EXPECT_EQ(h.out.rfind(std::string("usage: sot ") + cmd, 0), 0u) << h.out;

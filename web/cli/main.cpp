@@ -18,6 +18,8 @@ commands:
   check DEPLOYMENT.json                   validate only; errors as FILE:LINE:COL: /pointer: message
   graph DEPLOYMENT.json [--format dot|json|descriptor]
                                           the graph without running it
+  types [--json]                          the entity types the plugins provide
+  describe TYPE [--json]                  a type's params, signals and commands
   help [COMMAND]                          this text, or a command's
 
 `sot COMMAND --help` describes each command.
@@ -33,20 +35,28 @@ environment:
   SOT_PROJECT_ROOT   where relative paths resolve when not found beside the descriptor
 )";
 
+constexpr int kUnknown = -1;
+const char* const kCommands = "commands: run, check, graph, types, describe, help";
+
+/// Runs a subcommand, or returns kUnknown.
+int run(const std::string& command, const std::vector<std::string>& args) {
+  if (command == "run") return sot::cli::runCommand(args);
+  if (command == "check") return sot::cli::checkCommand(args);
+  if (command == "graph") return sot::cli::graphCommand(args);
+  if (command == "types") return sot::cli::typesCommand(args);
+  if (command == "describe") return sot::cli::describeCommand(args);
+  return kUnknown;
+}
+
 int help(const std::string& command) {
-  if (!command.empty() && command != "run" && command != "check" && command != "graph") {
-    std::fprintf(stderr, "sot help: unknown command '%s' (commands: run, check, graph)\n",
-                 command.c_str());
-    return sot::cli::kUsage;
+  if (command.empty()) {
+    std::fputs(kHelp, stdout);
+    return sot::cli::kOk;
   }
-  if (command == "run" || command == "check" || command == "graph") {
-    std::vector<std::string> args{"--help"};
-    if (command == "run") return sot::cli::runCommand(args);
-    if (command == "check") return sot::cli::checkCommand(args);
-    return sot::cli::graphCommand(args);
-  }
-  std::fputs(kHelp, stdout);
-  return sot::cli::kOk;
+  const int status = run(command, {"--help"});
+  if (status != kUnknown) return status;
+  std::fprintf(stderr, "sot help: unknown command '%s' (%s)\n", command.c_str(), kCommands);
+  return sot::cli::kUsage;
 }
 
 int dispatch(std::vector<std::string> args) {
@@ -63,11 +73,9 @@ int dispatch(std::vector<std::string> args) {
     std::printf("sot %s\n", SOT_VERSION);
     return sot::cli::kOk;
   }
-  if (command == "run") return sot::cli::runCommand(args);
-  if (command == "check") return sot::cli::checkCommand(args);
-  if (command == "graph") return sot::cli::graphCommand(args);
-  std::fprintf(stderr, "sot: unknown command '%s' (commands: run, check, graph, help)\n",
-               command.c_str());
+  const int status = run(command, args);
+  if (status != kUnknown) return status;
+  std::fprintf(stderr, "sot: unknown command '%s' (%s)\n", command.c_str(), kCommands);
   return sot::cli::kUsage;
 }
 

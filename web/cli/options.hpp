@@ -39,5 +39,7 @@ int flushed(const char* command);
 int runCommand(const std::vector<std::string>& args);
 int checkCommand(const std::vector<std::string>& args);
 int graphCommand(const std::vector<std::string>& args);
+int typesCommand(const std::vector<std::string>& args);
+int describeCommand(const std::vector<std::string>& args);
 
 }  // namespace sot::cli

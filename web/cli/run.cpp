@@ -177,7 +177,11 @@ int realTime(std::unique_ptr<Graph> graph, const Options& o) {
   runtime.stop();
   drainLog(runtime);
   printStats(runtime.stats());
-  return runtime.status().faulted ? kFailure : kOk;
+  const RuntimeStatus st = runtime.status();
+  if (!st.faulted) return kOk;
+  std::fprintf(stderr, "sot run: stopped in a fault at tick %lld: %s\n",
+               static_cast<long long>(st.tick), st.fault.data());
+  return kFailure;
 }
 
 }  // namespace
@@ -192,6 +196,15 @@ int runCommand(const std::vector<std::string>& args) {
     }
     if (o.positional.size() != 1) {
       throw UsageError("expected one DEPLOYMENT.json (see sot run --help)");
+    }
+    if (o.has("ticks") && (o.has("duration") || o.has("paused"))) {
+      throw UsageError("--duration and --paused apply to real time; batch runs take --ticks only");
+    }
+    for (const char* server : {"port", "bind", "token"}) {
+      if (o.has(server)) {
+        std::fprintf(stderr, "sot run: note: --%s is ignored: this build has no API server yet\n",
+                     server);
+      }
     }
     Session session;
     auto graph = session.load(o.positional.front());

@@ -33,6 +33,9 @@ class PluginLoader {
   /// loaded, so that a descriptor naming it finds it without a shared library.
   void addStatic(const std::string& name, PluginRegisterFn fn);
 
+  /// Names of the plugins found on the search path (sot_NAME.so gives NAME), sorted.
+  std::vector<std::string> available() const;
+
   /// Names of the plugins loaded so far.
   std::vector<std::string> loaded() const;
   /// The file a plugin name resolves to on the search path, as a canonical path (empty if none).

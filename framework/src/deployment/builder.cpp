@@ -264,9 +264,16 @@ bool Builder::checkCommand(const CommandDecl& c, Graph& g, ValueList& args) {
   }
   const auto& types = it->second.argTypes();
   if (c.args.size() != types.size()) {
+    const bool oneArray =
+        types.size() == 1 && (types[0] == ValueType::Vector || types[0] == ValueType::Matrix ||
+                              types[0] == ValueType::Homogeneous);
+    const std::string hint = oneArray
+                                 ? std::string("; its one argument is a ") + typeName(types[0]) +
+                                       ", written as one array: \"args\": [[...]]"
+                                 : std::string();
     diags_.add(c.at, c.args.empty() ? "" : "/args",
                "command " + c.entity + "." + c.command + " takes " + std::to_string(types.size()) +
-                   " argument(s), got " + std::to_string(c.args.size()));
+                   " argument(s), got " + std::to_string(c.args.size()) + hint);
     return false;
   }
   for (std::size_t i = 0; i < types.size(); ++i) {
