@@ -202,6 +202,34 @@ TEST_F(DeploymentTest, APeriodBelowTenMicrosecondsIsRefused) {
             top + ":3:3: /period: must be at least 1e-05 s (a 100 kHz loop), got 1e-09");
 }
 
+/// Refuses a configuration that its schema alone cannot rule out.
+class Refuser : public Entity {
+ public:
+  using Entity::Entity;
+
+ protected:
+  void configure(const Params& p) override {
+    if (p.getInt("low") >= p.getInt("high"))
+      throw Error(ErrorCode::InvalidArgument, "low must be below high");
+  }
+};
+
+TEST_F(DeploymentTest, AnEntityThatRefusesItsParamsIsNamedWithItsType) {
+  ParamSchema schema;
+  schema.add("low", ParamType::Int, "lower bound").byDefault(Value(0));
+  schema.add("high", ParamType::Int, "upper bound").byDefault(Value(1));
+  factory_.add(
+      "Refuser", "test", "refuses low >= high",
+      [](const std::string& name) { return std::make_unique<Refuser>(name); }, schema);
+  const std::string top = write("top.json", R"({"name": "t",
+  "entities": [{"name": "ok", "type": "Refuser"},
+               {"name": "r", "type": "Refuser", "params": {"low": 3, "high": 2}}]})");
+  const auto d = errorsOf(top);
+  ASSERT_EQ(d.size(), 1u) << listed(d);
+  EXPECT_EQ(d[0].pointer, "/entities/1");
+  EXPECT_EQ(d[0].message, "entity \"r\" (Refuser): low must be below high");
+}
+
 TEST_F(DeploymentTest, EvaluatedSignalsJoinTheSchedule) {
   const std::string path = write("e.json", R"({"name": "e", "plugins": ["tutorial"],
     "entities": [{"name": "c", "type": "FeedbackController"}],
