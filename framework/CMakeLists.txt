@@ -22,6 +22,7 @@ add_library(sot_framework SHARED
   src/value.cpp
   src/runtime.cpp
   src/runtime_loop.cpp
+  src/runtime_watch.cpp
   src/tick_stats.cpp
   src/json_schema.cpp
   src/params.cpp

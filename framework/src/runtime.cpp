@@ -77,6 +77,10 @@ void Runtime::ControlRequest::apply(Graph&) noexcept {
       if (handover) handover(*rt.graph_, *graph);
       std::unique_ptr<Graph> old = std::move(rt.graph_);
       rt.setGraph(std::move(graph));
+      // No watch may keep a pointer into `old`, which the caller destroys: look them all up
+      // in the new graph now, and publish what they find there.
+      rt.watchesStale_ = true;
+      if (!rt.watches_.empty()) rt.publishWatches();
       rt.log_.log(LogLevel::Info, rt.tick_, "graph '%s' replaces '%s' at tick %lld",
                   rt.graph_->name.c_str(), old->name.c_str(), static_cast<long long>(rt.tick_));
       graph = std::move(old);

@@ -51,6 +51,7 @@ void Runtime::setGraph(std::unique_ptr<Graph> graph) noexcept {
 
 void Runtime::applyNow(Request& request) noexcept {
   request.apply(*graph_);
+  watchesStale_ = true;
   stats_.requestApplied();
   // The poster may destroy the request as soon as it sees done: touch it no more.
   request.done_.store(true, std::memory_order_release);
@@ -80,6 +81,7 @@ void Runtime::computeTick(bool wall, bool cpu) noexcept {
   ++tick_;
   stats_.tickComputed();
   if (stepsLeft_ > 0) --stepsLeft_;
+  if (!watches_.empty()) publishWatches();
 }
 
 void Runtime::latchFault() noexcept {

@@ -131,6 +131,31 @@ bool Value::operator==(const Value& other) const {
   }
 }
 
+bool Value::assignInPlace(const Value& v) {
+  if (&v == this) return true;
+  return std::visit(
+      [this](const auto& x) {
+        if constexpr (std::is_same_v<std::decay_t<decltype(x)>, std::monostate>) {
+          const bool wasNone = isNone();
+          data_ = std::monostate{};
+          return wasNone;
+        } else {
+          return assignInPlace(x);
+        }
+      },
+      v.data_);
+}
+
+bool Value::assignList(ValueList& held, const ValueList& v) {
+  if (held.size() != v.size()) {
+    held = v;
+    return false;
+  }
+  bool fits = true;
+  for (std::size_t i = 0; i < v.size(); ++i) fits = held[i].assignInPlace(v[i]) && fits;
+  return fits;
+}
+
 void checkValue(const Value& value, ValueType type, const Shape& shape, std::string_view what) {
   const std::string prefix = std::string(what) + ": ";
   ValueType actual = value.type();

@@ -11,3 +11,6 @@ sot_add_test(rt_runtime_test SOURCES runtime_test.cpp runtime_realtime_test.cpp
 # malloc process-wide).
 sot_add_test(rt_runtime_alloc_test SOURCES runtime_alloc_test.cpp alloc_counter.cpp
              LINK sot_tutorial_static Threads::Threads)
+# Published signal snapshots (Runtime::watch).
+sot_add_test(rt_runtime_snapshot_test SOURCES runtime_snapshot_test.cpp
+             LINK sot_tutorial_static Threads::Threads)

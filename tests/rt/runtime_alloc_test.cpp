@@ -1,14 +1,18 @@
 // The runtime's tick path allocates nothing once started: the real-time loop of the tutorial
-// pendulum, the requests and control calls served between its ticks, a graph swap, and batch
-// runs. alloc_counter.cpp counts every heap call of the process, so in each window the test's
-// own thread does nothing that allocates either (it polls the status and sleeps).
+// pendulum, with and without watched signals, the requests and control calls served between its
+// ticks, a graph swap, batch runs; snapshot reads and in-place value copies neither.
+// alloc_counter.cpp counts every heap call of the process, so in each window the test's own
+// thread does nothing that allocates either (it polls the status and sleeps).
 #include <gtest/gtest.h>
 
 #include <chrono>
 #include <cstdint>
 #include <functional>
 #include <memory>
+#include <string>
 #include <thread>
+#include <utility>
+#include <vector>
 
 #include <sot/runtime.hpp>
 
@@ -41,6 +45,97 @@ TEST(rt_runtime_alloc, RealTimeLoopAllocatesNothing) {
   ASSERT_TRUE(reached);
   expectNoAllocation(d, "200 real-time ticks");
   EXPECT_FALSE(rt.status().faulted);
+}
+
+TEST(rt_runtime_alloc, RealTimeLoopPublishingWatchesAllocatesNothing) {
+  Runtime rt(makePendulumGraph(kPeriod, tilted(0.1)));
+  const std::shared_ptr<const SignalWatch> robot = rt.watch({"IP.state", "K.force"});
+  const std::shared_ptr<const SignalWatch> control = rt.watch({"K.state", "K.gain"});
+  rt.start();
+  ASSERT_TRUE(waitUntil([&] { return rt.status().tick >= 20; })) << "warm-up";
+  const std::int64_t from = rt.status().tick;
+  bool reached = false;
+  AllocWindow window;
+  reached = waitUntil([&] { return rt.status().tick >= from + kWindowTicks; });
+  const AllocCount d = window.delta();
+  rt.stop();
+  ASSERT_TRUE(reached);
+  expectNoAllocation(d, "200 real-time ticks publishing two watches");
+  EXPECT_FALSE(rt.status().faulted);
+  EXPECT_EQ(robot->latestTick(), rt.status().tick);
+  EXPECT_EQ(control->latestTick(), rt.status().tick);
+  EXPECT_EQ(robot->reallocations(), 0u);
+  EXPECT_EQ(control->reallocations(), 0u);
+}
+
+TEST(rt_runtime_alloc, BatchRunsPublishingAWatchAllocateNothing) {
+  Runtime rt(makePendulumGraph(kPeriod, tilted(0.1)));
+  const std::shared_ptr<const SignalWatch> watch = rt.watch({"IP.state", "K.force"});
+  ASSERT_TRUE(rt.runBatch(10)) << "warm-up";
+  bool ok = false;
+  AllocWindow window;
+  ok = rt.runBatch(kWindowTicks);
+  const AllocCount d = window.delta();
+  ASSERT_TRUE(ok);
+  expectNoAllocation(d, "batch run publishing a watch");
+  EXPECT_EQ(watch->latestTick(), 10 + kWindowTicks);
+}
+
+TEST(rt_runtime_alloc, SnapshotReadsIntoASizedSnapshotAllocateNothing) {
+  Runtime rt(makePendulumGraph(kPeriod, tilted(0.1)));
+  const std::shared_ptr<const SignalWatch> watch = rt.watch({"IP.state", "K.force", "K.gain"});
+  SignalSnapshot s;
+  watch->read(s);  // sizes s
+  ASSERT_TRUE(rt.runBatch(3));
+  AllocWindow window;
+  watch->read(s);
+  const AllocCount d = window.delta();
+  expectNoAllocation(d, "a snapshot read");
+  EXPECT_EQ(s.tick, 3);
+  EXPECT_EQ(s.values[2].asVector().size(), 4);
+}
+
+/// Whether `to.assignInPlace(from)` returned true, and whether it touched the heap.
+template <class T>
+std::pair<bool, bool> assignment(Value& to, const T& from) {
+  AllocWindow window;
+  const bool inPlace = to.assignInPlace(from);
+  return {inPlace, window.delta().total() != 0};
+}
+
+TEST(rt_runtime_alloc, InPlaceAssignmentReusesStorageOfTheSameTypeAndSize) {
+  using Result = std::pair<bool, bool>;
+  const Result reused{true, false};
+  const Vector four = Vector::Constant(4, 2.0);
+  const Vector five = Vector::Constant(5, 3.0);
+  Value v(Vector(Vector::Zero(4)));
+  EXPECT_EQ(assignment(v, four), reused);
+  EXPECT_EQ(v.asVector(), four);
+  EXPECT_EQ(assignment(v, five).first, false) << "another size";
+  EXPECT_EQ(v.asVector(), five);
+  const Matrix m23 = Matrix::Constant(2, 3, 1.0);
+  Value m(Matrix(Matrix::Zero(3, 2)));
+  EXPECT_EQ(assignment(m, m23), reused) << "as many coefficients";
+  EXPECT_EQ(m.asMatrix(), m23);
+  const std::string shortText = "short";
+  const std::string longText(100, 'x');
+  Value text(std::string(50, 'y'));
+  EXPECT_EQ(assignment(text, shortText), reused);
+  EXPECT_EQ(assignment(text, longText), Result(false, true)) << "beyond the capacity";
+  EXPECT_EQ(text.asString(), longText);
+  const Value list(ValueList{Value(1.0), Value(Vector(Vector::Zero(3)))});
+  Value copy(ValueList{Value(0.0), Value(Vector(Vector::Ones(3)))});
+  EXPECT_EQ(assignment(copy, list), reused);
+  EXPECT_EQ(copy, list);
+  Value scalar(1.5);
+  EXPECT_EQ(assignment(scalar, 2.5), reused);
+  EXPECT_EQ(assignment(scalar, true), Result(false, false)) << "another type";
+  EXPECT_TRUE(scalar.asBool());
+  const Result freed = assignment(v, Value());
+  EXPECT_FALSE(freed.first);
+  EXPECT_EQ(freed.second, mallocCounted()) << "Eigen frees with std::free";
+  EXPECT_TRUE(v.isNone());
+  EXPECT_EQ(assignment(v, Value()), reused);
 }
 
 TEST(rt_runtime_alloc, RequestsAndControlBetweenTicksAllocateNothing) {

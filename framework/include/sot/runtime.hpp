@@ -15,11 +15,13 @@
 #include <thread>
 #include <type_traits>
 #include <utility>
+#include <vector>
 
 #include "sot/log.hpp"
 #include "sot/pool.hpp"
 #include "sot/rt/bounded_queue.hpp"
 #include "sot/rt/tick_stats.hpp"
+#include "sot/runtime_watch.hpp"
 #include "sot/scheduler.hpp"
 
 namespace sot {
@@ -201,8 +203,12 @@ class CallRequest final : public Request {
 /// nothing; a component that throws latches the fault (status, log) and ticks stop advancing
 /// until clearFault().
 ///
+/// Other threads read signal values from watches (watch()): snapshots published after every
+/// computed tick, read without touching the graph or waiting for the loop.
+///
 /// Called from the thread that runs the graph (inside a request or afterTick), post(),
-/// execute(), replaceGraph() and clearFault() apply at once: that thread is between two ticks.
+/// execute(), replaceGraph(), watch(), unwatch() and clearFault() apply at once: that thread is
+/// between two ticks.
 /// Never call the Runtime from inside a tick (a component's callback or tick hook), except
 /// status(), stats() and log().
 class Runtime {
@@ -257,6 +263,19 @@ class Runtime {
   using Handover = std::function<void(const Graph& old, Graph& fresh)>;
   std::unique_ptr<Graph> replaceGraph(std::unique_ptr<Graph> graph, Handover handover = nullptr);
 
+  /// Watches "entity.signal" paths of the current graph (a request): after every computed tick,
+  /// the thread that runs the graph copies their values into the watch, allocating nothing
+  /// while their types and sizes stay; it also publishes them once before watch() returns, so
+  /// read() never comes back empty. After a request or a replaced graph, every path is looked
+  /// up again by name; one that no longer resolves reads as missing. Throws sot::Error naming
+  /// the path (NotFound; InvalidArgument when not "entity.signal"), Busy when the queue is full.
+  /// A handle dropped without unwatch() stops being published and is removed by the next
+  /// watch() or unwatch().
+  std::shared_ptr<const SignalWatch> watch(const std::vector<std::string>& signals);
+  /// Stops publishing into `watch`, which keeps its last snapshot. False when it was not
+  /// watched. Throws sot::Error (Busy) when the queue is full.
+  bool unwatch(const std::shared_ptr<const SignalWatch>& watch);
+
   RuntimeStatus status() const;
   rt::TickStatsSummary stats() const;
   /// Log records written by the loop (faults, overruns, state changes).
@@ -285,6 +304,9 @@ class Runtime {
   void advanceBoundary() noexcept;
   void publish() noexcept;
   void setPriority() noexcept;
+  // Watches (runtime_watch.cpp), on the thread that runs the graph.
+  void publishWatches() noexcept;
+  void pruneWatches();
 
   const RuntimeOptions options_;
   Logger log_;
@@ -310,6 +332,10 @@ class Runtime {
   bool faulted_ = false;
   bool faultChanged_ = true;
   RuntimeStatus shadow_;
+  std::vector<std::shared_ptr<SignalWatch>> watches_;
+  /// A request ran since the last copy: it may have removed watched signals, so look them up
+  /// again by name before dereferencing any.
+  bool watchesStale_ = false;
 };
 
 template <class F>

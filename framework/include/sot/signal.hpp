@@ -100,6 +100,10 @@ class SignalBase {
   /// Untyped access for the API, the loader and tools. Throw sot::Error on bad input.
   virtual Value read(Time t) = 0;
   virtual Value peek() const = 0;
+  /// What peek() returns, copied into `out` without building a Value: no heap allocation when
+  /// `out` already holds this signal's type and size (see Value::assignInPlace, whose result it
+  /// returns). For snapshots taken on the real-time loop.
+  virtual bool copyValueTo(Value& out) const = 0;
   /// Sets a constant (checked against type and shape): an output's callback is disabled, an
   /// input is unplugged.
   virtual void setValue(const Value& value) = 0;
@@ -229,6 +233,7 @@ class Output : public SignalBase {
     return Value((*this)(t));
   }
   Value peek() const override { return Value(value_); }
+  bool copyValueTo(Value& out) const override { return out.assignInPlace(value_); }
   void setValue(const Value& v) override;
   bool takeStored(const SignalBase& other) override {
     if (other.type() != type() || other.direction() != Direction::Out ||
@@ -285,6 +290,7 @@ class Input : public SignalBase {
 
   Value read(Time t) override;
   Value peek() const override { return Value(value()); }
+  bool copyValueTo(Value& out) const override { return out.assignInPlace(value()); }
   void setValue(const Value& v) override;
   bool takeStored(const SignalBase&) override { return false; }
 

@@ -4,6 +4,7 @@
 #include <cstdint>
 #include <string>
 #include <string_view>
+#include <type_traits>
 #include <variant>
 #include <vector>
 
@@ -61,7 +62,18 @@ class Value {
   bool operator==(const Value& other) const;
   bool operator!=(const Value& other) const { return !(*this == other); }
 
+  /// Assigns `v` into the storage this value already holds, for copies made on the real-time
+  /// loop. When this value holds the same type, nothing is allocated for a scalar, a
+  /// homogeneous matrix, a vector or matrix with as many coefficients (Eigen keeps its buffer),
+  /// a string of enough capacity, or a list of as many items that each fit. Otherwise it assigns
+  /// anew, which may allocate or free, and returns false.
+  template <class T>
+  bool assignInPlace(const T& v);
+  bool assignInPlace(const Value& v);
+
  private:
+  static bool assignList(ValueList& held, const ValueList& v);
+
   template <class Derived>
   static auto evaluate(const Eigen::MatrixBase<Derived>& m) {
     if constexpr (Derived::RowsAtCompileTime == 4 && Derived::ColsAtCompileTime == 4) {
@@ -79,6 +91,28 @@ class Value {
                ValueList>
       data_;
 };
+
+template <class T>
+bool Value::assignInPlace(const T& v) {
+  using Held = std::conditional_t<std::is_same_v<T, int>, std::int64_t, T>;
+  Held* held = std::get_if<Held>(&data_);
+  if (held == nullptr) {
+    data_.emplace<Held>(v);
+    return false;
+  }
+  if constexpr (std::is_same_v<Held, ValueList>) {
+    return assignList(*held, v);
+  } else {
+    bool fits = true;
+    if constexpr (std::is_same_v<Held, std::string>) {
+      fits = held->capacity() >= v.size();
+    } else if constexpr (std::is_same_v<Held, Vector> || std::is_same_v<Held, Matrix>) {
+      fits = held->size() == v.size();
+    }
+    *held = v;
+    return fits;
+  }
+}
 
 /// Maps a C++ type of the closed set onto its ValueType and back.
 template <class T>
