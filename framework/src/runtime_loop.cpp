@@ -116,8 +116,9 @@ void Runtime::advanceBoundary() noexcept {
     if (lastOverrunLog_ < 0 || shadow_.boundary - lastOverrunLog_ >= kOverrunLogInterval) {
       lastOverrunLog_ = shadow_.boundary;
       log_.log(LogLevel::Warning, tick_,
-               "overrun at tick %lld: work took %lld us of a %lld us period, %lld period(s) "
-               "skipped (%llu overruns so far)",
+               "overrun at tick %lld: the period ended %lld us after its boundary, more than "
+               "the %lld us period (wake-up latency included); %lld period(s) skipped (%llu "
+               "overruns so far)",
                static_cast<long long>(tick_),
                static_cast<long long>((now - shadow_.boundaryNs) / 1000),
                static_cast<long long>(periodNs_ / 1000), static_cast<long long>(skipped),

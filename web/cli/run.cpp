@@ -128,6 +128,21 @@ void printStats(const rt::TickStatsSummary& s) {
       s.cpu.p50_us, s.cpu.p99_us, s.cpu.max_us);
 }
 
+/// The JSON line of the tick a snapshot was taken after.
+std::string snapshotLine(const SignalSnapshot& snap, double period, const Printed& printed) {
+  nlohmann::ordered_json line;
+  const std::int64_t tick = snap.tick - 1;
+  line["tick"] = tick;
+  line["time"] = static_cast<double>(tick) * period;
+  line["values"] = nlohmann::ordered_json::object();
+  for (std::size_t i = 0; i < printed.size(); ++i) {
+    line["values"][printed[i].first] =
+        snap.present[i] ? nlohmann::ordered_json::parse(valueToJson(snap.values[i]).dump())
+                        : nlohmann::ordered_json();
+  }
+  return line.dump() + "\n";
+}
+
 double seconds(const std::string& text) {
   std::size_t used = 0;
   double d = -1;
@@ -154,6 +169,11 @@ int realTime(std::unique_ptr<Graph> graph, const Options& o) {
   const std::string name = graph->name;
   const double period = graph->period;
   Runtime runtime(std::move(graph));
+  // The values printed come from a snapshot the loop publishes: reading it never waits for it.
+  std::vector<std::string> names;
+  for (const auto& [n, unused] : printed) names.push_back(n);
+  const auto watch = names.empty() ? nullptr : runtime.watch(names);
+  SignalSnapshot snapshot;
   runtime.start(o.has("paused"));
   std::printf("running: %s, period %g s%s; stop with Ctrl-C\n", name.c_str(), period,
               o.has("paused") ? ", paused" : "");
@@ -165,11 +185,10 @@ int realTime(std::unique_ptr<Graph> graph, const Options& o) {
   while (sigtimedwait(&stopSignals, nullptr, &wait) < 0) {
     drainLog(runtime);
     const auto now = Clock::now();
-    if (!printed.empty() && now >= nextPrint && runtime.status().tick > 0) {
+    if (watch && now >= nextPrint) {
       nextPrint += std::chrono::seconds(1);
-      const std::string line = runtime.execute(
-          [&](Graph&) { return tickLine(runtime.status().tick - 1, period, printed); });
-      std::fputs(line.c_str(), stdout);
+      watch->read(snapshot);
+      if (snapshot.tick > 0) std::fputs(snapshotLine(snapshot, period, printed).c_str(), stdout);
       std::fflush(stdout);
     }
     if (duration > 0 && std::chrono::duration<double>(now - start).count() >= duration) break;
