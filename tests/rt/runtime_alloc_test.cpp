@@ -32,16 +32,23 @@ void expectNoAllocation(const AllocCount& d, const char* what) {
   EXPECT_EQ(d.frees, 0u) << what;
 }
 
-TEST(rt_runtime_alloc, RealTimeLoopAllocatesNothing) {
-  Runtime rt(makePendulumGraph(kPeriod, tilted(0.1)));
+/// Starts the loop, warms it up, then counts the heap calls of the process over kWindowTicks
+/// real-time ticks while this thread only polls and sleeps; stops the loop.
+AllocCount countOverRealTimeTicks(Runtime& rt, bool& reached) {
   rt.start();
-  ASSERT_TRUE(waitUntil([&] { return rt.status().tick >= 20; })) << "warm-up";
+  reached = waitUntil([&] { return rt.status().tick >= 20; });
   const std::int64_t from = rt.status().tick;
-  bool reached = false;
   AllocWindow window;
-  reached = waitUntil([&] { return rt.status().tick >= from + kWindowTicks; });
+  reached = reached && waitUntil([&] { return rt.status().tick >= from + kWindowTicks; });
   const AllocCount d = window.delta();
   rt.stop();
+  return d;
+}
+
+TEST(rt_runtime_alloc, RealTimeLoopAllocatesNothing) {
+  Runtime rt(makePendulumGraph(kPeriod, tilted(0.1)));
+  bool reached = false;
+  const AllocCount d = countOverRealTimeTicks(rt, reached);
   ASSERT_TRUE(reached);
   expectNoAllocation(d, "200 real-time ticks");
   EXPECT_FALSE(rt.status().faulted);
@@ -51,14 +58,8 @@ TEST(rt_runtime_alloc, RealTimeLoopPublishingWatchesAllocatesNothing) {
   Runtime rt(makePendulumGraph(kPeriod, tilted(0.1)));
   const std::shared_ptr<const SignalWatch> robot = rt.watch({"IP.state", "K.force"});
   const std::shared_ptr<const SignalWatch> control = rt.watch({"K.state", "K.gain"});
-  rt.start();
-  ASSERT_TRUE(waitUntil([&] { return rt.status().tick >= 20; })) << "warm-up";
-  const std::int64_t from = rt.status().tick;
   bool reached = false;
-  AllocWindow window;
-  reached = waitUntil([&] { return rt.status().tick >= from + kWindowTicks; });
-  const AllocCount d = window.delta();
-  rt.stop();
+  const AllocCount d = countOverRealTimeTicks(rt, reached);
   ASSERT_TRUE(reached);
   expectNoAllocation(d, "200 real-time ticks publishing two watches");
   EXPECT_FALSE(rt.status().faulted);
