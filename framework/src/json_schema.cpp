@@ -1,8 +1,8 @@
 #include "sot/json_schema.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <regex>
-#include <set>
 
 #include "sot/json_document.hpp"
 
@@ -25,19 +25,17 @@ bool hasType(const json& v, const std::string& type) {
   if (type == "boolean") return v.is_boolean();
   if (type == "null") return v.is_null();
   if (type == "number") return v.is_number();
-  if (type == "integer") {
-    return v.is_number_integer() ||
-           (v.is_number_float() && v.get<double>() == static_cast<double>(v.get<std::int64_t>()));
-  }
+  // As the value conversion (valueFromJson) reads it: 2 is an integer, 2.0 is not.
+  if (type == "integer") return v.is_number_integer();
   return false;
 }
 
+/// Whole numbers without a fraction ("> 0", not "> 0.0"); the range test comes before the cast.
 std::string number(double d) {
-  json j = d;
-  if (d == static_cast<double>(static_cast<std::int64_t>(d)) && std::abs(d) < 1e15) {
-    j = static_cast<std::int64_t>(d);
+  if (std::isfinite(d) && std::abs(d) < 1e15 && std::trunc(d) == d) {
+    return json(static_cast<std::int64_t>(d)).dump();
   }
-  return j.dump();
+  return json(d).dump();
 }
 
 class Validator {
@@ -114,7 +112,13 @@ class Validator {
                                             : "expected at least " + m->dump() + " characters");
     }
     if (auto p = schema.find("pattern"); p != schema.end()) {
-      const std::regex re(p->get<std::string>(), std::regex::ECMAScript);
+      std::regex re;
+      try {
+        re = std::regex(p->get<std::string>(), std::regex::ECMAScript);
+      } catch (const std::regex_error&) {
+        issue(ptr, "the schema's pattern " + p->dump() + " is not a valid regular expression");
+        return;
+      }
       if (!std::regex_search(s, re)) {
         std::string what = schema.value("patternDescription", "match " + p->dump());
         issue(ptr, "expected a string that " + what + ", got " + json(s).dump());

@@ -74,7 +74,12 @@ void Runtime::ControlRequest::apply(Graph&) noexcept {
       ok = true;
       break;
     case Op::Replace: {
-      if (handover) handover(*rt.graph_, *graph);
+      // The hand-over is the caller's code: a throw must not escape this noexcept request.
+      try {
+        if (handover) handover(*rt.graph_, *graph);
+      } catch (...) {
+        rt.log_.log(LogLevel::Warning, rt.tick_, "graph hand-over threw; state not carried over");
+      }
       std::unique_ptr<Graph> old = std::move(rt.graph_);
       rt.setGraph(std::move(graph));
       // No watch may keep a pointer into `old`, which the caller destroys: look them all up

@@ -228,6 +228,13 @@ TEST_F(DeploymentTest, AnEntityThatRefusesItsParamsIsNamedWithItsType) {
   ASSERT_EQ(d.size(), 1u) << listed(d);
   EXPECT_EQ(d[0].pointer, "/entities/1");
   EXPECT_EQ(d[0].message, "entity \"r\" (Refuser): low must be below high");
+  // An integer param written as a number with a fraction part is refused where it stands.
+  const std::string real = write("real.json", R"({"name": "t",
+  "entities": [{"name": "r", "type": "Refuser", "params": {"low": 2.0}}]})");
+  const auto e = errorsOf(real);
+  ASSERT_EQ(e.size(), 1u) << listed(e);
+  EXPECT_EQ(e[0].pointer, "/entities/0/params/low");
+  EXPECT_NE(e[0].message.find("expected an integer, got the number 2.0"), std::string::npos);
 }
 
 TEST_F(DeploymentTest, EvaluatedSignalsJoinTheSchedule) {

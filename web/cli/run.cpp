@@ -90,7 +90,7 @@ std::string tickLine(std::int64_t tick, double period, const Printed& printed) {
   line["time"] = static_cast<double>(tick) * period;
   line["values"] = nlohmann::ordered_json::object();
   for (const auto& [name, s] : printed) {
-    line["values"][name] = nlohmann::ordered_json::parse(valueToJson(s->peek()).dump());
+    line["values"][name] = nlohmann::ordered_json(valueToJson(s->peek()));
   }
   return line.dump() + "\n";
 }
@@ -136,9 +136,9 @@ std::string snapshotLine(const SignalSnapshot& snap, double period, const Printe
   line["time"] = static_cast<double>(tick) * period;
   line["values"] = nlohmann::ordered_json::object();
   for (std::size_t i = 0; i < printed.size(); ++i) {
-    line["values"][printed[i].first] =
-        snap.present[i] ? nlohmann::ordered_json::parse(valueToJson(snap.values[i]).dump())
-                        : nlohmann::ordered_json();
+    line["values"][printed[i].first] = snap.present[i]
+                                           ? nlohmann::ordered_json(valueToJson(snap.values[i]))
+                                           : nlohmann::ordered_json();
   }
   return line.dump() + "\n";
 }

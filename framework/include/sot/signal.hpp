@@ -240,7 +240,10 @@ class Output : public SignalBase {
         status() != SignalStatus::Stored || other.status() != SignalStatus::Stored) {
       return false;
     }
-    value_ = static_cast<const Output<T>&>(other).value_;
+    // Output<int> and Output<int64_t> share a ValueType: check the C++ type too.
+    const auto* same = dynamic_cast<const Output<T>*>(&other);
+    if (same == nullptr) return false;
+    value_ = same->value_;
     markChanged(other.time());
     return true;
   }

@@ -128,7 +128,15 @@ bool Builder::readParams(const EntityDecl& e, const FactoryEntry& type, Params& 
       out.setStringMap(spec.name, it->get<std::map<std::string, std::string>>());
       continue;
     }
-    Value v = paramFromJson(spec, *it, ptr);
+    Value v;
+    try {
+      v = paramFromJson(spec, *it, ptr);
+    } catch (const std::exception& err) {
+      auto [where, message] = splitPointer(err.what(), ptr);
+      diags_.add(e.at, where, message + " (in params of " + type.type + ")");
+      ok = false;
+      continue;
+    }
     if (spec.type == ParamType::Path) {
       const std::string file = resolvePath(v.asString(), e.at.file->dir, root_);
       if (file.empty()) {

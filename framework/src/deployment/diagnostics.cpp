@@ -37,7 +37,13 @@ bool Diagnostics::has(const Origin& at, const std::string& subPointer) const {
   const std::string pointer = at.pointer + subPointer;
   const std::string& file = at.viaFile ? at.viaFile->doc.file : at.file->doc.file;
   for (const auto& d : list_) {
-    if (d.file == file && d.pointer == (at.viaFile ? at.viaPointer : pointer)) return true;
+    if (d.file != file) continue;
+    if (!at.viaFile && d.pointer == pointer) return true;
+    // A template's item is reported at its instance, naming its own place in the message.
+    if (at.viaFile && d.pointer == at.viaPointer &&
+        d.message.find(" " + pointer + "): ") != std::string::npos) {
+      return true;
+    }
   }
   return false;
 }

@@ -12,7 +12,7 @@ namespace {
 
 using Json = nlohmann::ordered_json;
 
-Json ordered(const nlohmann::json& j) { return Json::parse(j.dump()); }
+Json ordered(const nlohmann::json& j) { return Json(j); }
 
 /// A constant worth writing: one that a freshly built entity of the same type would not have.
 bool differsFromDefault(const SignalBase& s, const Entity* fresh) {

@@ -378,7 +378,10 @@ bool Reader::bindArgs(const SourceFile& file, const std::string& pointer, const 
         std::vector<SchemaIssue> issues;
         const std::string at = def.pointer + "/args/" + pointerToken(key) + "/default";
         validateSchema(spec, spec, spec["default"], at, issues);
+        const Origin there{def.file, "", nullptr, "", ""};
         for (const auto& i : issues) {
+          // Reported once, however many instances use the default.
+          if (diags_.has(there, i.pointer)) continue;
           diags_.add(*def.file, i.pointer, i.message + " (the default does not fit its arg)");
         }
         vars[key] = spec["default"];
