@@ -51,7 +51,6 @@ void Runtime::setGraph(std::unique_ptr<Graph> graph) noexcept {
 
 void Runtime::applyNow(Request& request) noexcept {
   request.apply(*graph_);
-  watchesStale_ = true;
   stats_.requestApplied();
   // The poster may destroy the request as soon as it sees done: touch it no more.
   request.done_.store(true, std::memory_order_release);

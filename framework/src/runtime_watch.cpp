@@ -127,6 +127,11 @@ void Runtime::pruneWatches() {
 
 void Runtime::publishWatches() noexcept {
   const double time = static_cast<double>(tick_) * period_;
+  // Entities leave the graph only through its pool, which counts every change: look the
+  // signals up again only after one (or after a graph replacement).
+  const std::uint64_t generation = graph_->pool.generation();
+  watchesStale_ = watchesStale_ || generation != boundGeneration_;
+  boundGeneration_ = generation;
   for (const std::shared_ptr<SignalWatch>& w : watches_) {
     // Only the runtime holds it, so nobody can read it any more. Freeing it here would be heap
     // work on the tick path: pruneWatches() drops it in the next watch request.

@@ -333,9 +333,10 @@ class Runtime {
   bool faultChanged_ = true;
   RuntimeStatus shadow_;
   std::vector<std::shared_ptr<SignalWatch>> watches_;
-  /// A request ran since the last copy: it may have removed watched signals, so look them up
-  /// again by name before dereferencing any.
+  /// The graph was replaced, or its pool changed (generation), since the watches last looked
+  /// their signals up: look them up again by name before dereferencing any.
   bool watchesStale_ = false;
+  std::uint64_t boundGeneration_ = 0;
 };
 
 template <class F>
