@@ -71,6 +71,26 @@ class DeploymentLoader {
   std::string root_;
 };
 
+/// What an export needs of a graph, copied out of it (at a tick boundary, for a running one) so
+/// that the descriptor is written off the loop thread.
+struct GraphCapture {
+  struct EntityState {
+    std::string name;
+    std::string type;
+    Params params;                                         ///< currentParams()
+    std::vector<std::pair<std::string, Value>> constants;  ///< signal name, value
+  };
+  std::string name;
+  double period = 0.0;
+  std::vector<EntityState> entities;
+  std::vector<std::pair<std::string, std::string>> plugs;  ///< from, to
+  std::vector<std::string> evaluate;
+};
+GraphCapture captureGraph(const Graph& graph);
+/// The descriptor of a capture (see exportDescriptor); builds a fresh entity of each type to
+/// leave out the constants it has by default.
+std::string writeDescriptor(const GraphCapture& graph, const Factory& factory);
+
 /// The graph as a flat descriptor (no includes, robot file or templates) that loads to the same
 /// graph: plugins of the types used, entities with their current params, plugs, constant
 /// values, evaluated signals and the period. Load-time commands are not replayed: entities

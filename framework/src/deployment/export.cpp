@@ -15,22 +15,23 @@ using Json = nlohmann::ordered_json;
 Json ordered(const nlohmann::json& j) { return Json(j); }
 
 /// A constant worth writing: one that a freshly built entity of the same type would not have.
-bool differsFromDefault(const SignalBase& s, const Entity* fresh) {
+bool differsFromDefault(const std::string& signal, const Value& v, const Entity* fresh) {
   if (fresh == nullptr) return true;
-  const SignalBase* d = fresh->findSignal(s.name());
-  return d == nullptr || d->status() != SignalStatus::Constant || !(d->peek() == s.peek());
+  const SignalBase* d = fresh->findSignal(signal);
+  return d == nullptr || d->status() != SignalStatus::Constant || !(d->peek() == v);
 }
 
-void exportConstants(const Entity& e, const Factory& factory, Json& set) {
+/// Defaults come from a fresh entity of each type, built here, off the loop.
+void writeConstants(const GraphCapture::EntityState& e, const Factory& factory, Json& set) {
   std::unique_ptr<Entity> fresh;
   try {
-    fresh = factory.create(e.className(), e.name());
+    fresh = factory.create(e.type, e.name);
   } catch (const std::exception&) {
     fresh.reset();
   }
-  for (const SignalBase* s : e.signals()) {
-    if (s->status() == SignalStatus::Constant && differsFromDefault(*s, fresh.get())) {
-      set[s->fullName()] = ordered(valueToJson(s->peek()));
+  for (const auto& [signal, value] : e.constants) {
+    if (differsFromDefault(signal, value, fresh.get())) {
+      set[e.name + "." + signal] = ordered(valueToJson(value));
     }
   }
 }
@@ -78,22 +79,35 @@ void print(const Json& j, int indent, std::string& out) {
 
 }  // namespace
 
-std::string exportDescriptor(const Graph& graph, const Factory& factory) {
+GraphCapture captureGraph(const Graph& graph) {
+  GraphCapture c;
+  c.name = graph.name;
+  c.period = graph.period;
+  for (const Entity* e : graph.pool.entities()) {
+    GraphCapture::EntityState state{e->name(), e->className(), e->currentParams(), {}};
+    for (const SignalBase* s : e->signals()) {
+      if (s->status() == SignalStatus::Constant) state.constants.emplace_back(s->name(), s->peek());
+    }
+    c.entities.push_back(std::move(state));
+  }
+  for (const auto& edge : graphEdges(graph.pool)) c.plugs.emplace_back(edge.from, edge.to);
+  c.evaluate = graph.scheduler.extraSignals();
+  return c;
+}
+
+std::string writeDescriptor(const GraphCapture& graph, const Factory& factory) {
   std::set<std::string> plugins;
   Json entities = Json::array();
   Json set = Json::object();
-  for (const Entity* e : graph.pool.entities()) {
-    if (factory.has(e->className())) plugins.insert(factory.entry(e->className()).plugin);
-    Json item = {{"name", e->name()}, {"type", e->className()}};
-    const Params params = e->currentParams();
-    if (!params.empty()) item["params"] = ordered(paramsToJson(params));
+  for (const auto& e : graph.entities) {
+    if (factory.has(e.type)) plugins.insert(factory.entry(e.type).plugin);
+    Json item = {{"name", e.name}, {"type", e.type}};
+    if (!e.params.empty()) item["params"] = ordered(paramsToJson(e.params));
     entities.push_back(std::move(item));
-    exportConstants(*e, factory, set);
+    writeConstants(e, factory, set);
   }
   Json plugs = Json::array();
-  for (const auto& edge : graphEdges(graph.pool)) {
-    plugs.push_back({{"from", edge.from}, {"to", edge.to}});
-  }
+  for (const auto& [from, to] : graph.plugs) plugs.push_back({{"from", from}, {"to", to}});
   Json out;
   out["name"] = graph.name;
   out["period"] = graph.period;
@@ -101,10 +115,14 @@ std::string exportDescriptor(const Graph& graph, const Factory& factory) {
   out["entities"] = entities;
   if (!plugs.empty()) out["plugs"] = plugs;
   if (!set.empty()) out["set"] = set;
-  if (!graph.scheduler.extraSignals().empty()) out["evaluate"] = graph.scheduler.extraSignals();
+  if (!graph.evaluate.empty()) out["evaluate"] = graph.evaluate;
   std::string text;
   print(out, 0, text);
   return text + "\n";
+}
+
+std::string exportDescriptor(const Graph& graph, const Factory& factory) {
+  return writeDescriptor(captureGraph(graph), factory);
 }
 
 }  // namespace sot

@@ -20,7 +20,8 @@ std::size_t carryOverState(const Graph& from, Graph& to, const std::vector<std::
 }
 
 std::string LiveDeployment::exportDescriptor() {
-  return runtime_.execute([this](Graph& g) { return sot::exportDescriptor(g, factory_); });
+  // Only the copy happens at the boundary; plugin constructors and JSON stay off the loop.
+  return writeDescriptor(runtime_.execute([](Graph& g) { return captureGraph(g); }), factory_);
 }
 
 void LiveDeployment::load(const std::string& descriptor, const std::string& label,
