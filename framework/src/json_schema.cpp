@@ -186,7 +186,7 @@ class Validator {
     for (const auto& [k, unused] : props.items()) known.push_back(k);
     std::string message = "unknown key " + json(key).dump();
     const std::string close = closestMatch(key, known);
-    if (!close.empty()) message += " (did you mean " + json(close).dump() + "?)";
+    message += didYouMean(close);
     std::string list;
     for (const auto& k : known) list += (list.empty() ? "" : ", ") + k;
     message += known.empty() ? "; no keys are accepted here" : "; expected one of: " + list;
@@ -238,6 +238,10 @@ std::string describeJson(const json& j) {
     default:
       return "the integer " + j.dump();
   }
+}
+
+std::string didYouMean(const std::string& closest) {
+  return closest.empty() ? std::string() : " (did you mean " + json(closest).dump() + "?)";
 }
 
 std::string closestMatch(const std::string& word, const std::vector<std::string>& candidates) {

@@ -24,20 +24,9 @@ default, range), its signals and its commands (upstream's help and displaySignal
 --json prints {type, plugin, doc, params, signals, commands}.
 )";
 
-std::vector<std::string> split(const std::string& s) {
-  std::vector<std::string> out;
-  for (std::size_t start = 0; start <= s.size();) {
-    const std::size_t comma = s.find(',', start);
-    if (comma != start && start < s.size()) out.push_back(s.substr(start, comma - start));
-    if (comma == std::string::npos) break;
-    start = comma + 1;
-  }
-  return out;
-}
-
 /// Loads the plugins asked for, or all those found; false after printing why one failed.
 bool loadPlugins(Session& session, const Options& o, const char* command) {
-  const auto names = o.has("plugin") ? split(o.get("plugin")) : session.plugins.available();
+  const auto names = o.has("plugin") ? splitCommas(o.get("plugin")) : session.plugins.available();
   for (const auto& name : names) {
     try {
       session.plugins.load(name);

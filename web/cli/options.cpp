@@ -10,6 +10,18 @@ std::string Options::get(const std::string& name, const std::string& fallback) c
   return it == values.end() ? fallback : it->second;
 }
 
+std::vector<std::string> splitCommas(const std::string& text) {
+  std::vector<std::string> out;
+  std::size_t start = 0;
+  for (;;) {
+    const std::size_t comma = text.find(',', start);
+    std::string item = text.substr(start, comma == std::string::npos ? comma : comma - start);
+    if (!item.empty()) out.push_back(std::move(item));
+    if (comma == std::string::npos) return out;
+    start = comma + 1;
+  }
+}
+
 Options parseOptions(const std::vector<std::string>& args, const std::vector<std::string>& flags,
                      const std::vector<std::string>& valued) {
   auto known = [](const std::vector<std::string>& list, const std::string& s) {

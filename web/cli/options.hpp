@@ -33,6 +33,9 @@ struct UsageError : std::runtime_error {
 Options parseOptions(const std::vector<std::string>& args, const std::vector<std::string>& flags,
                      const std::vector<std::string>& valued);
 
+/// "a,b,,c" -> {"a", "b", "c"}.
+std::vector<std::string> splitCommas(const std::string& text);
+
 /// Flushes stdout; kOk, or kFailure after saying on stderr that the output could not be written.
 int flushed(const char* command);
 

@@ -34,25 +34,12 @@ Exit 0 on success, 1 when a component fault stopped the run, 2 when the deployme
 validate, 64 on a wrong command line (an unknown --print signal included).
 )";
 
-std::vector<std::string> splitList(const std::string& s) {
-  std::vector<std::string> out;
-  std::size_t start = 0;
-  while (start <= s.size()) {
-    const std::size_t comma = s.find(',', start);
-    const std::string item = s.substr(start, comma - start);
-    if (!item.empty()) out.push_back(item);
-    if (comma == std::string::npos) break;
-    start = comma + 1;
-  }
-  return out;
-}
-
 using Printed = std::vector<std::pair<std::string, SignalBase*>>;
 
 /// The --print signals, added to the schedule so that they are computed at every tick.
 Printed printedSignals(Graph& graph, const Options& o) {
   Printed printed;
-  for (const auto& name : splitList(o.get("print"))) {
+  for (const auto& name : splitCommas(o.get("print"))) {
     try {
       SignalBase& s = graph.pool.signal(name);
       graph.scheduler.addSignal(s);

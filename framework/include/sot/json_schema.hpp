@@ -28,5 +28,7 @@ std::string describeJson(const nlohmann::json& value);
 
 /// The closest of `candidates` to `word` within two edits, or empty.
 std::string closestMatch(const std::string& word, const std::vector<std::string>& candidates);
+/// ` (did you mean "X"?)` for a non-empty closest match, else nothing: for message suffixes.
+std::string didYouMean(const std::string& closest);
 
 }  // namespace sot

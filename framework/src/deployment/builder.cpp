@@ -88,8 +88,7 @@ void Builder::createEntities(const Descriptor& d, Graph& g) {
       for (const auto& t : factory_.list()) known.push_back(t.type);
       const std::string close = closestMatch(e.type, known);
       diags_.add(e.at, "/type",
-                 "unknown entity type \"" + e.type + "\"" +
-                     (close.empty() ? "" : " (did you mean \"" + close + "\"?)") +
+                 "unknown entity type \"" + e.type + "\"" + didYouMean(close) +
                      "; is its plugin listed in \"plugins\"?");
       continue;
     }
@@ -163,8 +162,7 @@ Entity* Builder::findEntity(const Graph& g, const Origin& o, const std::string& 
   std::string list;
   for (const auto& k : known) list += (list.empty() ? "" : ", ") + k;
   diags_.add(o, sub,
-             "unknown entity \"" + name + "\"" +
-                 (close.empty() ? "" : " (did you mean \"" + close + "\"?)") +
+             "unknown entity \"" + name + "\"" + didYouMean(close) +
                  "; entities: " + (list.empty() ? "none" : list));
   return nullptr;
 }
@@ -185,8 +183,8 @@ SignalBase* Builder::find(const Graph& g, const Origin& o, const std::string& su
   const std::string close = closestMatch(name, known);
   diags_.add(o, sub,
              "entity \"" + e->name() + "\" (" + e->className() + ") has no signal \"" + name +
-                 "\"" + (close.empty() ? "" : " (did you mean \"" + close + "\"?)") + "; inputs: " +
-                 signalNames(*e, Direction::In) + "; outputs: " + signalNames(*e, Direction::Out));
+                 "\"" + didYouMean(close) + "; inputs: " + signalNames(*e, Direction::In) +
+                 "; outputs: " + signalNames(*e, Direction::Out));
   return nullptr;
 }
 
@@ -266,7 +264,7 @@ bool Builder::checkCommand(const CommandDecl& c, Graph& g, ValueList& args) {
     const std::string close = closestMatch(c.command, known);
     diags_.add(c.at, "/command",
                "entity \"" + e->name() + "\" (" + e->className() + ") has no command \"" +
-                   c.command + "\"" + (close.empty() ? "" : " (did you mean \"" + close + "\"?)") +
+                   c.command + "\"" + didYouMean(close) +
                    "; commands: " + (list.empty() ? "none" : list));
     return false;
   }

@@ -343,8 +343,7 @@ void Reader::instantiate(const SourceFile& file, const std::string& pointer) {
     for (const auto& [k, unused] : templates_) known.push_back(k);
     const std::string close = closestMatch(name, known);
     diags_.add(file, pointer + "/template",
-               "unknown template \"" + name + "\"" +
-                   (close.empty() ? "" : " (did you mean \"" + close + "\"?)"));
+               "unknown template \"" + name + "\"" + didYouMean(close));
     return;
   }
   Variables vars = vars_;
@@ -368,7 +367,7 @@ bool Reader::bindArgs(const SourceFile& file, const std::string& pointer, const 
       const std::string close = closestMatch(key, known);
       diags_.add(file, pointer + "/args/" + pointerToken(key),
                  "template \"" + def.pointer.substr(11) + "\" has no arg \"" + key + "\"" +
-                     (close.empty() ? "" : " (did you mean \"" + close + "\"?)"));
+                     didYouMean(close));
     }
   }
   for (const auto& [key, spec] : specs.items()) {
