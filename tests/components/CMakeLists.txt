@@ -1,1 +1,2 @@
 add_subdirectory(tutorial)
+add_subdirectory(dynamics)

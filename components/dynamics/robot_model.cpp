@@ -1,0 +1,340 @@
+#include "robot_model.hpp"
+
+#include <urdf_parser/urdf_parser.h>
+#include <Eigen/Eigenvalues>
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <limits>
+#include <sot/error.hpp>
+#include <sstream>
+
+namespace sot::dynamics {
+
+namespace {
+
+constexpr double kMax = std::numeric_limits<double>::max();
+
+std::string num(double v) {
+  std::ostringstream s;
+  s.precision(17);
+  s << v;
+  return s.str();
+}
+
+Eigen::Isometry3d toEigen(const urdf::Pose& p) {
+  Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
+  t.linear() = Eigen::Quaterniond(p.rotation.w, p.rotation.x, p.rotation.y, p.rotation.z)
+                   .normalized()
+                   .toRotationMatrix();
+  t.translation() = Eigen::Vector3d(p.position.x, p.position.y, p.position.z);
+  return t;
+}
+
+bool finite(const urdf::Pose& p) {
+  return std::isfinite(p.position.x) && std::isfinite(p.position.y) &&
+         std::isfinite(p.position.z) && std::isfinite(p.rotation.x) &&
+         std::isfinite(p.rotation.y) && std::isfinite(p.rotation.z) && std::isfinite(p.rotation.w);
+}
+
+/// urdfdom accepts physically meaningless values (see the dependency notes): check them here.
+class Checker {
+ public:
+  explicit Checker(const ModelOptions& o) : options_(o) {}
+
+  void link(const urdf::Link& l) {
+    const urdf::InertialSharedPtr& in = l.inertial;
+    if (!in) return;
+    const std::string who = "link \"" + l.name + "\": ";
+    if (!std::isfinite(in->mass) || in->mass < 0) {
+      issue(who + "mass must be finite and >= 0, got " + num(in->mass));
+    }
+    if (!finite(in->origin)) issue(who + "inertial origin is not finite");
+    Eigen::Matrix3d i;
+    i << in->ixx, in->ixy, in->ixz, in->ixy, in->iyy, in->iyz, in->ixz, in->iyz, in->izz;
+    if (!i.allFinite()) {
+      issue(who + "inertia has a non-finite entry");
+      return;
+    }
+    const Eigen::Vector3d m = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(i).eigenvalues();
+    const double tol = 1e-9 * std::max(1.0, m.cwiseAbs().maxCoeff());
+    const std::string moments =
+        " (principal moments " + num(m(0)) + ", " + num(m(1)) + ", " + num(m(2)) + ")";
+    if (m(0) < -tol) {
+      issue(who + "inertia is not positive semi-definite" + moments);
+    } else if (m(2) > (m(0) + m(1)) * (1 + options_.triangleTolerance) + tol) {
+      issue(who + "inertia breaks the triangle inequality" + moments);
+    }
+  }
+
+  void joint(const urdf::Joint& j) {
+    const std::string who = "joint \"" + j.name + "\": ";
+    if (j.type == urdf::Joint::PLANAR || j.type == urdf::Joint::FLOATING) {
+      issue(who + "type " + (j.type == urdf::Joint::PLANAR ? "planar" : "floating") +
+            " is not supported (use floating_base for the root)");
+    }
+    if (!finite(j.parent_to_joint_origin_transform)) issue(who + "origin is not finite");
+    const bool moving = j.type == urdf::Joint::REVOLUTE || j.type == urdf::Joint::CONTINUOUS ||
+                        j.type == urdf::Joint::PRISMATIC;
+    const Eigen::Vector3d axis(j.axis.x, j.axis.y, j.axis.z);
+    if (moving && (!axis.allFinite() || axis.norm() < 1e-12)) {
+      issue(who + "axis must be a finite, non-zero vector, got (" + num(axis.x()) + ", " +
+            num(axis.y()) + ", " + num(axis.z()) + ")");
+    }
+    if (moving && j.limits) limits(j, who);
+  }
+
+  void issue(std::string text) { issues_.push_back(std::move(text)); }
+  const std::vector<std::string>& issues() const { return issues_; }
+
+ private:
+  void limits(const urdf::Joint& j, const std::string& who) {
+    const urdf::JointLimits& l = *j.limits;
+    for (const auto& [name, v] : {std::pair{"lower", l.lower},
+                                  {"upper", l.upper},
+                                  {"velocity", l.velocity},
+                                  {"effort", l.effort}}) {
+      if (!std::isfinite(v)) issue(who + name + " limit is not finite");
+    }
+    if (j.type != urdf::Joint::CONTINUOUS && l.lower > l.upper) {
+      issue(who + "lower limit " + num(l.lower) + " is above upper limit " + num(l.upper));
+    }
+    if (l.velocity < 0) issue(who + "velocity limit must be >= 0, got " + num(l.velocity));
+    if (l.effort < 0) issue(who + "effort limit must be >= 0, got " + num(l.effort));
+  }
+
+  const ModelOptions& options_;
+  std::vector<std::string> issues_;
+};
+
+Inertia inertiaOf(const urdf::Link& l) {
+  Inertia out;
+  if (!l.inertial) return out;
+  const urdf::Inertial& in = *l.inertial;
+  const Eigen::Isometry3d frame = toEigen(in.origin);
+  Eigen::Matrix3d i;
+  i << in.ixx, in.ixy, in.ixz, in.ixy, in.iyy, in.iyz, in.ixz, in.iyz, in.izz;
+  out.mass = in.mass;
+  out.com = frame.translation();
+  out.rotational = frame.linear() * i * frame.linear().transpose();
+  return out;
+}
+
+/// Builds bodies, joints and frames by a depth-first pre-order walk, children by joint name.
+class Builder {
+ public:
+  Builder(RobotModel& m, const ModelOptions& o) : m_(m), options_(o) {}
+
+  void root(const urdf::Link& link) {
+    Body b;
+    b.name = link.name;
+    if (options_.floatingBase) {
+      Joint j;
+      j.name = "root_joint";
+      j.type = JointType::FreeFlyer;
+      j.nq = 6;
+      j.body = 0;
+      j.lower = -kMax;
+      j.upper = kMax;
+      j.velocity = kMax;
+      b.joint = 0;
+      m_.joints.push_back(j);
+      m_.nq = 6;
+    }
+    m_.bodies.push_back(b);
+    visit(link, 0, Eigen::Isometry3d::Identity());
+  }
+
+ private:
+  void visit(const urdf::Link& link, int body, const Eigen::Isometry3d& inBody) {
+    m_.frames.push_back({link.name, Frame::Kind::Link, body, inBody});
+    m_.bodies[static_cast<std::size_t>(body)].inertia =
+        m_.bodies[static_cast<std::size_t>(body)].inertia.merged(
+            inertiaOf(link).transformed(inBody));
+    std::vector<urdf::JointSharedPtr> children = link.child_joints;
+    std::sort(children.begin(), children.end(),
+              [](const auto& a, const auto& b) { return a->name < b->name; });
+    for (const auto& j : children) child(*j, link, body, inBody);
+  }
+
+  void child(const urdf::Joint& j, const urdf::Link& link, int body,
+             const Eigen::Isometry3d& inBody) {
+    urdf::LinkConstSharedPtr next;
+    for (const auto& c : link.child_links) {
+      if (c->name == j.child_link_name) next = c;
+    }
+    if (!next) return;
+    const Eigen::Isometry3d origin = inBody * toEigen(j.parent_to_joint_origin_transform);
+    if (j.type == urdf::Joint::FIXED || j.type == urdf::Joint::PLANAR ||
+        j.type == urdf::Joint::FLOATING) {
+      m_.frames.push_back({j.name, Frame::Kind::Joint, body, origin});
+      visit(*next, body, origin);
+      return;
+    }
+    Body b;
+    b.name = next->name;
+    b.parent = body;
+    b.placement = origin;
+    b.joint = static_cast<int>(m_.joints.size());
+    m_.joints.push_back(movingJoint(j, static_cast<int>(m_.bodies.size())));
+    m_.bodies.push_back(b);
+    const int index = static_cast<int>(m_.bodies.size()) - 1;
+    m_.frames.push_back({j.name, Frame::Kind::Joint, index, Eigen::Isometry3d::Identity()});
+    visit(*next, index, Eigen::Isometry3d::Identity());
+  }
+
+  Joint movingJoint(const urdf::Joint& u, int body) {
+    Joint j;
+    j.name = u.name;
+    j.body = body;
+    j.q = m_.nq++;
+    j.type = u.type == urdf::Joint::PRISMATIC    ? JointType::Prismatic
+             : u.type == urdf::Joint::CONTINUOUS ? JointType::Continuous
+                                                 : JointType::Revolute;
+    const Eigen::Vector3d axis(u.axis.x, u.axis.y, u.axis.z);
+    j.axis = axis.norm() > 0 ? Eigen::Vector3d(axis.normalized()) : Eigen::Vector3d::UnitZ();
+    const bool bounded = j.type != JointType::Continuous && u.limits;
+    j.lower = bounded ? u.limits->lower : -kMax;
+    j.upper = bounded ? u.limits->upper : kMax;
+    j.velocity = u.limits ? u.limits->velocity : kMax;
+    j.effort = u.limits ? u.limits->effort : kMax;
+    if (u.mimic) j.mimics = u.mimic->joint_name;
+    return j;
+  }
+
+  RobotModel& m_;
+  const ModelOptions& options_;
+};
+
+/// A joint that moves only bodies with neither mass nor inertia makes the mass matrix singular.
+void checkMassless(RobotModel& m, const ModelOptions& options, Checker& check) {
+  std::vector<Inertia> subtree(m.bodies.size());
+  for (std::size_t i = m.bodies.size(); i-- > 0;) {
+    subtree[i] = subtree[i].merged(m.bodies[i].inertia);
+    const int p = m.bodies[i].parent;
+    if (p >= 0) {
+      auto& parent = subtree[static_cast<std::size_t>(p)];
+      parent = parent.merged(subtree[i].transformed(m.bodies[i].placement));
+    }
+  }
+  for (std::size_t i = 0; i < m.bodies.size(); ++i) {
+    Body& b = m.bodies[i];
+    if (b.joint < 0 || subtree[i].mass > 0 || subtree[i].rotational.norm() > 0) continue;
+    if (options.regularise > 0) {
+      b.inertia.mass = options.regularise;
+      b.inertia.rotational = Eigen::Matrix3d::Identity() * options.regularise * 1e-4;
+    } else {
+      check.issue("link \"" + b.name + "\": it and every link it carries have no mass and no " +
+                  "inertia, so joint \"" + m.joints[static_cast<std::size_t>(b.joint)].name +
+                  "\" makes the mass matrix singular (give it an <inertial>, or regularise)");
+    }
+  }
+}
+
+void fillLimits(RobotModel& m) {
+  m.nv = m.nq;
+  m.lowerJl.resize(m.nq);
+  m.upperJl.resize(m.nq);
+  m.upperVl.resize(m.nq);
+  m.upperTl.resize(m.nq);
+  for (const Joint& j : m.joints) {
+    // Free-flyer coordinates are unbounded and unactuated.
+    const double effort = j.type == JointType::FreeFlyer ? 0.0 : j.effort;
+    m.lowerJl.segment(j.q, j.nq).setConstant(j.lower);
+    m.upperJl.segment(j.q, j.nq).setConstant(j.upper);
+    m.upperVl.segment(j.q, j.nq).setConstant(j.velocity);
+    m.upperTl.segment(j.q, j.nq).setConstant(effort);
+  }
+  m.totalMass = 0;
+  for (const Body& b : m.bodies) m.totalMass += b.inertia.mass;
+}
+
+}  // namespace
+
+const char* jointTypeName(JointType type) {
+  switch (type) {
+    case JointType::FreeFlyer:
+      return "free flyer";
+    case JointType::Revolute:
+      return "revolute";
+    case JointType::Continuous:
+      return "continuous";
+    case JointType::Prismatic:
+      return "prismatic";
+  }
+  return "?";
+}
+
+Inertia Inertia::merged(const Inertia& o) const {
+  const double total = mass + o.mass;
+  if (total <= 0) return {0.0, Eigen::Vector3d::Zero(), rotational + o.rotational};
+  Inertia out;
+  out.mass = total;
+  out.com = (mass * com + o.mass * o.com) / total;
+  // Parallel-axis rule: each part's inertia moved from its own centre to the common one.
+  auto shift = [](double m, const Eigen::Vector3d& d) {
+    return m * (d.squaredNorm() * Eigen::Matrix3d::Identity() - d * d.transpose());
+  };
+  out.rotational =
+      rotational + shift(mass, com - out.com) + o.rotational + shift(o.mass, o.com - out.com);
+  return out;
+}
+
+Inertia Inertia::transformed(const Eigen::Isometry3d& pose) const {
+  return {mass, pose * com, pose.linear() * rotational * pose.linear().transpose()};
+}
+
+std::vector<std::string> RobotModel::jointNames() const {
+  std::vector<std::string> out;
+  for (const Joint& j : joints) {
+    if (j.type != JointType::FreeFlyer) out.push_back(j.name);
+  }
+  return out;
+}
+
+const Frame* RobotModel::findFrame(const std::string& name) const {
+  for (const Frame& f : frames) {
+    if (f.name == name) return &f;
+  }
+  return nullptr;
+}
+
+RobotModel parseUrdf(const std::string& xml, const std::string& label,
+                     const ModelOptions& options) {
+  const urdf::ModelInterfaceSharedPtr u = urdf::parseURDF(xml);
+  if (!u || !u->getRoot()) {
+    throw Error(ErrorCode::InvalidArgument,
+                label +
+                    ": not a valid URDF (urdfdom refused it: a revolute or prismatic joint "
+                    "without <limit>, a cycle, a missing link, or malformed XML)");
+  }
+  Checker check(options);
+  std::vector<urdf::LinkSharedPtr> links;
+  u->getLinks(links);
+  for (const auto& l : links) check.link(*l);
+  for (const auto& [name, j] : u->joints_) check.joint(*j);
+  RobotModel m;
+  m.name = u->getName();
+  m.floatingBase = options.floatingBase;
+  if (check.issues().empty()) {
+    Builder(m, options).root(*u->getRoot());
+    checkMassless(m, options, check);
+  }
+  if (!check.issues().empty()) {
+    std::string text = label + ": invalid robot model:";
+    for (const auto& i : check.issues()) text += "\n  " + i;
+    throw Error(ErrorCode::InvalidArgument, text);
+  }
+  fillLimits(m);
+  return m;
+}
+
+RobotModel loadUrdfFile(const std::string& path, const ModelOptions& options) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw Error(ErrorCode::NotFound, path + ": cannot read the URDF file");
+  std::stringstream text;
+  text << in.rdbuf();
+  return parseUrdf(text.str(), path, options);
+}
+
+}  // namespace sot::dynamics
