@@ -1,3 +1,4 @@
-sot_add_test(dynamics_model_test SOURCES robot_model_test.cpp LINK sot_dynamics_model)
+sot_add_test(dynamics_model_test SOURCES robot_model_test.cpp kinematics_test.cpp
+             ../../rt/alloc_counter.cpp LINK sot_dynamics_model)
 target_compile_definitions(dynamics_model_test PRIVATE
                            SOT_ROBOTS_CORPUS="${PROJECT_SOURCE_DIR}/../shared/robots-corpus")

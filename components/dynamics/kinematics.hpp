@@ -1,0 +1,40 @@
+#pragma once
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+#include <vector>
+
+#include "robot_model.hpp"
+
+// Forward kinematics, frame Jacobians and the centre of mass, with the contract's conventions:
+// the base's roll-pitch-yaw in q (R = Rz(yaw) Ry(pitch) Rx(roll)), its linear and angular
+// velocity in v expressed in the base frame. Work buffers live in KinematicsData, sized once
+// from the model; the functions allocate nothing.
+
+namespace sot::dynamics {
+
+struct KinematicsData {
+  explicit KinematicsData(const RobotModel& model);
+  std::vector<Eigen::Isometry3d> bodyPose;  ///< world pose of each body's joint frame
+};
+
+/// The base's rotation from (roll, pitch, yaw).
+Eigen::Matrix3d rotationFromRpy(double roll, double pitch, double yaw);
+
+/// Poses of every body for configuration q (size model.nq).
+void forwardKinematics(const RobotModel& model, KinematicsData& data, const Eigen::VectorXd& q);
+
+/// World pose of a frame, after forwardKinematics.
+Eigen::Isometry3d framePose(const KinematicsData& data, const Frame& frame);
+
+/// The 6 x nv Jacobian of a frame, rows [linear; angular] expressed in the frame itself (as
+/// sot-dynamic's op-point Jacobians), after forwardKinematics. `J` must be 6 x nv.
+void frameJacobian(const RobotModel& model, const KinematicsData& data, const Frame& frame,
+                   Eigen::Ref<Eigen::MatrixXd> J);
+
+/// Centre of mass in the world, and its 3 x nv Jacobian (into `J`, 3 x nv).
+Eigen::Vector3d centerOfMass(const RobotModel& model, const KinematicsData& data);
+void comJacobian(const RobotModel& model, const KinematicsData& data,
+                 Eigen::Ref<Eigen::MatrixXd> J);
+
+}  // namespace sot::dynamics

@@ -1,0 +1,160 @@
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <kinematics.hpp>
+#include <random>
+
+#include "../../rt/alloc_counter.hpp"
+
+namespace sot::dynamics {
+namespace {
+
+/// Joint angles inside the limits, a base anywhere, away from the roll-pitch-yaw singularity.
+Eigen::VectorXd randomConfiguration(const RobotModel& m, std::mt19937& rng) {
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  Eigen::VectorXd q(m.nq);
+  for (int i = 0; i < m.nq; ++i) {
+    const double lo = std::max(m.lowerJl(i), -1.5);
+    const double hi = std::min(m.upperJl(i), 1.5);
+    q(i) = lo + (hi - lo) * 0.5 * (u(rng) + 1.0);
+  }
+  if (m.floatingBase) q.segment<3>(3) *= 0.6;
+  return q;
+}
+
+/// q moved along velocity v for one unit of time: the base's twist in its own frame.
+Eigen::VectorXd integrate(const RobotModel& m, const Eigen::VectorXd& q, const Eigen::VectorXd& v) {
+  Eigen::VectorXd out = q + v;
+  if (!m.floatingBase) return out;
+  const Eigen::Matrix3d r = rotationFromRpy(q(3), q(4), q(5));
+  out.head<3>() = q.head<3>() + r * v.head<3>();
+  const Eigen::Vector3d w = v.segment<3>(3);
+  const Eigen::Matrix3d r2 =
+      r * (w.norm() > 0 ? Eigen::AngleAxisd(w.norm(), w.normalized()).toRotationMatrix()
+                        : Eigen::Matrix3d::Identity());
+  out(3) = std::atan2(r2(2, 1), r2(2, 2));
+  out(4) = -std::asin(r2(2, 0));
+  out(5) = std::atan2(r2(1, 0), r2(0, 0));
+  return out;
+}
+
+Eigen::Vector3d rotationVector(const Eigen::Matrix3d& r) {
+  const Eigen::AngleAxisd a(r);
+  return a.angle() * a.axis();
+}
+
+/// Central differences of a frame's pose, expressed in the frame, along each velocity direction.
+Eigen::MatrixXd numericJacobian(const RobotModel& m, const Eigen::VectorXd& q, const Frame& f) {
+  constexpr double h = 1e-6;
+  KinematicsData d(m);
+  forwardKinematics(m, d, q);
+  const Eigen::Isometry3d pose = framePose(d, f);
+  Eigen::MatrixXd J(6, m.nv);
+  for (int k = 0; k < m.nv; ++k) {
+    Eigen::Isometry3d t[2];
+    for (int s = 0; s < 2; ++s) {
+      Eigen::VectorXd v = Eigen::VectorXd::Zero(m.nv);
+      v(k) = s == 0 ? h : -h;
+      forwardKinematics(m, d, integrate(m, q, v));
+      t[s] = framePose(d, f);
+    }
+    J.block<3, 1>(0, k) =
+        pose.linear().transpose() * (t[0].translation() - t[1].translation()) / (2 * h);
+    J.block<3, 1>(3, k) = (rotationVector(pose.linear().transpose() * t[0].linear()) -
+                           rotationVector(pose.linear().transpose() * t[1].linear())) /
+                          (2 * h);
+  }
+  return J;
+}
+
+Eigen::MatrixXd numericComJacobian(const RobotModel& m, const Eigen::VectorXd& q) {
+  constexpr double h = 1e-6;
+  KinematicsData d(m);
+  Eigen::MatrixXd J(3, m.nv);
+  for (int k = 0; k < m.nv; ++k) {
+    Eigen::Vector3d c[2];
+    for (int s = 0; s < 2; ++s) {
+      Eigen::VectorXd v = Eigen::VectorXd::Zero(m.nv);
+      v(k) = s == 0 ? h : -h;
+      forwardKinematics(m, d, integrate(m, q, v));
+      c[s] = centerOfMass(m, d);
+    }
+    J.col(k) = (c[0] - c[1]) / (2 * h);
+  }
+  return J;
+}
+
+TEST(Kinematics, ATwoLinkArmMatchesItsClosedForm) {
+  const std::string arm = R"(<robot name="arm">
+    <link name="base"/>
+    <link name="l1"><inertial><mass value="1"/><origin xyz="0 0 0.5"/>
+      <inertia ixx="0.1" iyy="0.1" izz="0.1" ixy="0" ixz="0" iyz="0"/></inertial></link>
+    <link name="l2"><inertial><mass value="1"/><origin xyz="0 0 0.5"/>
+      <inertia ixx="0.1" iyy="0.1" izz="0.1" ixy="0" ixz="0" iyz="0"/></inertial></link>
+    <link name="tip"/>
+    <joint name="j1" type="revolute"><parent link="base"/><child link="l1"/><axis xyz="0 1 0"/>
+      <limit lower="-3" upper="3" velocity="1" effort="1"/></joint>
+    <joint name="j2" type="revolute"><parent link="l1"/><child link="l2"/><origin xyz="0 0 1"/>
+      <axis xyz="0 1 0"/><limit lower="-3" upper="3" velocity="1" effort="1"/></joint>
+    <joint name="t" type="fixed"><parent link="l2"/><child link="tip"/><origin xyz="0 0 1"/></joint>
+  </robot>)";
+  const RobotModel m = parseUrdf(arm, "arm.urdf");
+  KinematicsData d(m);
+  const double q1 = 0.3;
+  const double q2 = -0.7;
+  forwardKinematics(m, d, Eigen::Vector2d(q1, q2));
+  // Rotations about y tilt z towards x: tip = (sin q1 + sin(q1+q2), 0, cos q1 + cos(q1+q2)).
+  const Eigen::Vector3d tip(std::sin(q1) + std::sin(q1 + q2), 0, std::cos(q1) + std::cos(q1 + q2));
+  EXPECT_LT((framePose(d, *m.findFrame("tip")).translation() - tip).norm(), 1e-14);
+  const Eigen::Vector3d com = 0.5 * (0.5 * Eigen::Vector3d(std::sin(q1), 0, std::cos(q1)) +
+                                     Eigen::Vector3d(std::sin(q1) + 0.5 * std::sin(q1 + q2), 0,
+                                                     std::cos(q1) + 0.5 * std::cos(q1 + q2)));
+  EXPECT_LT((centerOfMass(m, d) - com).norm(), 1e-14);
+}
+
+class CorpusKinematics : public ::testing::TestWithParam<std::pair<const char*, bool>> {};
+
+TEST_P(CorpusKinematics, JacobiansMatchFiniteDifferencesAndAllocateNothing) {
+  const std::filesystem::path file = std::filesystem::path(SOT_ROBOTS_CORPUS) / GetParam().first;
+  if (!std::filesystem::exists(file)) GTEST_SKIP() << "no robots corpus beside the project";
+  ModelOptions o;
+  o.floatingBase = GetParam().second;
+  o.regularise = 1e-6;
+  o.triangleTolerance = 10.0;
+  const RobotModel m = loadUrdfFile(file.string(), o);
+  std::mt19937 rng(42);
+  KinematicsData d(m);
+  Eigen::MatrixXd J(6, m.nv);
+  Eigen::MatrixXd Jcom(3, m.nv);
+  for (int trial = 0; trial < 3; ++trial) {
+    const Eigen::VectorXd q = randomConfiguration(m, rng);
+    for (const Frame& f : m.frames) {
+      if (f.body == 0 && !m.floatingBase) continue;
+      forwardKinematics(m, d, q);
+      frameJacobian(m, d, f, J);
+      ASSERT_LT((J - numericJacobian(m, q, f)).cwiseAbs().maxCoeff(), 1e-6) << f.name;
+    }
+    forwardKinematics(m, d, q);
+    comJacobian(m, d, Jcom);
+    EXPECT_LT((Jcom - numericComJacobian(m, q)).cwiseAbs().maxCoeff(), 1e-6);
+  }
+  const Eigen::VectorXd q = randomConfiguration(m, rng);
+  test::AllocWindow window;
+  forwardKinematics(m, d, q);
+  for (const Frame& f : m.frames) frameJacobian(m, d, f, J);
+  comJacobian(m, d, Jcom);
+  const Eigen::Vector3d c = centerOfMass(m, d);
+  EXPECT_EQ(window.delta().total(), 0u);
+  EXPECT_TRUE(c.allFinite());
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Robots, CorpusKinematics,
+    ::testing::Values(std::pair{"panda_description/panda.urdf", false},
+                      std::pair{"ur_description/ur5_robot.urdf", false},
+                      std::pair{"simple_humanoid_description/simple_humanoid.urdf", true},
+                      std::pair{"talos_data/talos_reduced.urdf", true},
+                      std::pair{"solo_description/solo12.urdf", true}));
+
+}  // namespace
+}  // namespace sot::dynamics
