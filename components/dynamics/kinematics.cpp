@@ -107,4 +107,12 @@ void comJacobian(const RobotModel& model, const KinematicsData& data,
   }
 }
 
+void bodyComJacobian(const RobotModel& model, const KinematicsData& data, int body,
+                     Eigen::Ref<Eigen::MatrixXd> J) {
+  J.setZero();
+  const Body& b = model.bodies[static_cast<std::size_t>(body)];
+  const Eigen::Vector3d c = data.bodyPose[static_cast<std::size_t>(body)] * b.inertia.com;
+  pointColumns(model, data, body, c, 1.0, true, J);
+}
+
 }  // namespace sot::dynamics

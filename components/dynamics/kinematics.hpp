@@ -37,4 +37,8 @@ Eigen::Vector3d centerOfMass(const RobotModel& model, const KinematicsData& data
 void comJacobian(const RobotModel& model, const KinematicsData& data,
                  Eigen::Ref<Eigen::MatrixXd> J);
 
+/// One body's Jacobian at its centre of mass, rows [linear; angular] in world axes (6 x nv).
+void bodyComJacobian(const RobotModel& model, const KinematicsData& data, int body,
+                     Eigen::Ref<Eigen::MatrixXd> J);
+
 }  // namespace sot::dynamics

@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <dynamics_reference.hpp>
 #include <filesystem>
 #include <kinematics.hpp>
 #include <random>
@@ -146,6 +147,70 @@ TEST_P(CorpusKinematics, JacobiansMatchFiniteDifferencesAndAllocateNothing) {
   const Eigen::Vector3d c = centerOfMass(m, d);
   EXPECT_EQ(window.delta().total(), 0u);
   EXPECT_TRUE(c.allFinite());
+}
+
+/// Kinetic energy from the bodies' motion, found by differencing their poses along v.
+double kineticEnergyFromMotion(const RobotModel& m, const Eigen::VectorXd& q,
+                               const Eigen::VectorXd& v) {
+  constexpr double h = 1e-6;
+  KinematicsData plus(m);
+  KinematicsData minus(m);
+  forwardKinematics(m, plus, integrate(m, q, h * v));
+  forwardKinematics(m, minus, integrate(m, q, -h * v));
+  double e = 0;
+  for (std::size_t i = 0; i < m.bodies.size(); ++i) {
+    const Inertia& in = m.bodies[i].inertia;
+    const Eigen::Vector3d vc = (plus.bodyPose[i] * in.com - minus.bodyPose[i] * in.com) / (2 * h);
+    const Eigen::Vector3d w =
+        rotationVector(plus.bodyPose[i].linear() * minus.bodyPose[i].linear().transpose()) /
+        (2 * h);
+    const Eigen::Matrix3d r = plus.bodyPose[i].linear();
+    e += 0.5 * in.mass * vc.squaredNorm() + 0.5 * w.dot(r * in.rotational * r.transpose() * w);
+  }
+  return e;
+}
+
+double potentialEnergy(const RobotModel& m, const Eigen::VectorXd& q) {
+  KinematicsData d(m);
+  forwardKinematics(m, d, q);
+  return 9.81 * m.totalMass * centerOfMass(m, d).z();
+}
+
+TEST_P(CorpusKinematics, ReferenceDynamicsMatchEnergies) {
+  const std::filesystem::path file = std::filesystem::path(SOT_ROBOTS_CORPUS) / GetParam().first;
+  if (!std::filesystem::exists(file)) GTEST_SKIP() << "no robots corpus beside the project";
+  ModelOptions o;
+  o.floatingBase = GetParam().second;
+  o.regularise = 1e-6;
+  o.triangleTolerance = 10.0;
+  const RobotModel m = loadUrdfFile(file.string(), o);
+  std::mt19937 rng(7);
+  std::normal_distribution<double> n(0.0, 1.0);
+  KinematicsData d(m);
+  ReferenceData ref(m);
+  Eigen::MatrixXd M(m.nv, m.nv);
+  Eigen::VectorXd g(m.nv);
+  for (int trial = 0; trial < 3; ++trial) {
+    const Eigen::VectorXd q = randomConfiguration(m, rng);
+    Eigen::VectorXd v(m.nv);
+    for (int i = 0; i < m.nv; ++i) v(i) = n(rng);
+    forwardKinematics(m, d, q);
+    massMatrixReference(m, d, ref, M);
+    EXPECT_LT((M - M.transpose()).cwiseAbs().maxCoeff(), 1e-12);
+    EXPECT_EQ(Eigen::LLT<Eigen::MatrixXd>(M).info(), Eigen::Success) << "not positive definite";
+    const double energy = 0.5 * v.dot(M * v);
+    EXPECT_NEAR(energy, kineticEnergyFromMotion(m, q, v), 1e-6 * std::max(1.0, energy));
+    gravityTorqueReference(m, d, ref, g);
+    for (int k = 0; k < m.nv; ++k) {
+      constexpr double h = 1e-6;
+      Eigen::VectorXd e = Eigen::VectorXd::Zero(m.nv);
+      e(k) = h;
+      const double dv =
+          (potentialEnergy(m, integrate(m, q, e)) - potentialEnergy(m, integrate(m, q, -e))) /
+          (2 * h);
+      ASSERT_NEAR(g(k), dv, 1e-5 * std::max(1.0, std::abs(dv))) << "coordinate " << k;
+    }
+  }
 }
 
 INSTANTIATE_TEST_SUITE_P(
