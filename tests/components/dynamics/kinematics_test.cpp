@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <kinematics.hpp>
 #include <random>
+#include <rigid_body_dynamics.hpp>
 
 #include "../../rt/alloc_counter.hpp"
 
@@ -211,6 +212,58 @@ TEST_P(CorpusKinematics, ReferenceDynamicsMatchEnergies) {
       ASSERT_NEAR(g(k), dv, 1e-5 * std::max(1.0, std::abs(dv))) << "coordinate " << k;
     }
   }
+}
+
+TEST_P(CorpusKinematics, RecursiveDynamicsAgreeWithTheReferenceAndAllocateNothing) {
+  const std::filesystem::path file = std::filesystem::path(SOT_ROBOTS_CORPUS) / GetParam().first;
+  if (!std::filesystem::exists(file)) GTEST_SKIP() << "no robots corpus beside the project";
+  ModelOptions o;
+  o.floatingBase = GetParam().second;
+  o.regularise = 1e-6;
+  o.triangleTolerance = 10.0;
+  const RobotModel m = loadUrdfFile(file.string(), o);
+  std::mt19937 rng(11);
+  std::normal_distribution<double> n(0.0, 1.0);
+  DynamicsData d(m);
+  ReferenceData ref(m);
+  Eigen::MatrixXd M(m.nv, m.nv), Mref(m.nv, m.nv), Mp(m.nv, m.nv), Mm(m.nv, m.nv);
+  Eigen::VectorXd tau(m.nv), bias(m.nv), gref(m.nv), zero = Eigen::VectorXd::Zero(m.nv);
+  for (int trial = 0; trial < 3; ++trial) {
+    const Eigen::VectorXd q = randomConfiguration(m, rng);
+    Eigen::VectorXd v(m.nv), acc(m.nv);
+    for (int i = 0; i < m.nv; ++i) {
+      v(i) = n(rng);
+      acc(i) = n(rng);
+    }
+    updateTransforms(m, d, q);
+    massMatrixReference(m, d.kin, ref, Mref);
+    gravityTorqueReference(m, d.kin, ref, gref);
+    crba(m, d, M);
+    const double scale = std::max(1.0, Mref.cwiseAbs().maxCoeff());
+    EXPECT_LT((M - Mref).cwiseAbs().maxCoeff(), 1e-10 * scale);
+    rnea(m, d, zero, zero, bias);
+    EXPECT_LT((bias - gref).cwiseAbs().maxCoeff(),
+              1e-9 * std::max(1.0, gref.cwiseAbs().maxCoeff()));
+    rnea(m, d, zero, acc, tau);
+    EXPECT_LT((tau - bias - Mref * acc).cwiseAbs().maxCoeff(),
+              1e-9 * scale * std::max(1.0, acc.norm()));
+    // The velocity terms: v . C(q, v) v = v . dM/dt v / 2, with dM/dt by central differences.
+    rnea(m, d, v, zero, tau);
+    constexpr double h = 1e-6;
+    updateTransforms(m, d, integrate(m, q, h * v));
+    crba(m, d, Mp);
+    updateTransforms(m, d, integrate(m, q, -h * v));
+    crba(m, d, Mm);
+    const double power = v.dot(tau - bias);
+    const double half = 0.5 * v.dot((Mp - Mm) / (2 * h) * v);
+    EXPECT_NEAR(power, half, 1e-5 * std::max(1.0, std::abs(half)));
+  }
+  const Eigen::VectorXd q = randomConfiguration(m, rng);
+  test::AllocWindow window;
+  updateTransforms(m, d, q);
+  crba(m, d, M);
+  rnea(m, d, zero, zero, tau);
+  EXPECT_EQ(window.delta().total(), 0u);
 }
 
 INSTANTIATE_TEST_SUITE_P(

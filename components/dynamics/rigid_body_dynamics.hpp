@@ -1,0 +1,38 @@
+#pragma once
+
+#include <Eigen/Core>
+#include <vector>
+
+#include "kinematics.hpp"
+
+// Featherstone's recursive algorithms on spatial vectors ([angular; linear], each body in its
+// own frame): inverse dynamics (RNEA) and the joint-space inertia matrix (CRBA). Velocities and
+// accelerations follow the contract's v: the base's linear then angular parts, in the base
+// frame, then the joints. Buffers live in DynamicsData, sized once; nothing allocates.
+
+namespace sot::dynamics {
+
+using Vector6d = Eigen::Matrix<double, 6, 1>;
+using Matrix6d = Eigen::Matrix<double, 6, 6>;
+
+struct DynamicsData {
+  explicit DynamicsData(const RobotModel& model);
+  KinematicsData kin;
+  std::vector<Matrix6d> X;          ///< motion transform, parent frame -> body frame
+  std::vector<Matrix6d> S;          ///< motion subspace (first `dofs` columns used)
+  std::vector<Matrix6d> inertia;    ///< spatial inertia of each body, in its frame
+  std::vector<Matrix6d> composite;  ///< CRBA's composite inertias
+  std::vector<Vector6d> v, a, f;    ///< RNEA's body velocities, accelerations, forces
+};
+
+/// Body transforms and motion subspaces for configuration q (runs forwardKinematics).
+void updateTransforms(const RobotModel& model, DynamicsData& data, const Eigen::VectorXd& q);
+
+/// tau = M(q) a + b(q, v), gravity (0, 0, -g) included; after updateTransforms.
+void rnea(const RobotModel& model, DynamicsData& data, const Eigen::VectorXd& v,
+          const Eigen::VectorXd& a, Eigen::Ref<Eigen::VectorXd> tau, double g = 9.81);
+
+/// The joint-space inertia matrix M(q) (nv x nv); after updateTransforms.
+void crba(const RobotModel& model, DynamicsData& data, Eigen::Ref<Eigen::MatrixXd> M);
+
+}  // namespace sot::dynamics
