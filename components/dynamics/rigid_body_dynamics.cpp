@@ -59,7 +59,13 @@ DynamicsData::DynamicsData(const RobotModel& model)
       composite(model.bodies.size()),
       v(model.bodies.size()),
       a(model.bodies.size()),
-      f(model.bodies.size()) {
+      f(model.bodies.size()),
+      articulated(model.bodies.size()),
+      U(model.bodies.size()),
+      Dinv(model.bodies.size()),
+      bias(model.bodies.size()),
+      c(model.bodies.size()),
+      u(model.bodies.size()) {
   for (std::size_t i = 0; i < model.bodies.size(); ++i) {
     inertia[i] = spatialInertia(model.bodies[i].inertia);
     const Body& b = model.bodies[i];
@@ -119,6 +125,89 @@ void rnea(const RobotModel& model, DynamicsData& data, const Eigen::VectorXd& v,
     }
     if (b.parent >= 0)
       data.f[static_cast<std::size_t>(b.parent)] += data.X[i].transpose() * data.f[i];
+  }
+}
+
+namespace {
+
+/// ABA's first pass: velocities, velocity-product accelerations and bias forces.
+void abaVelocities(const RobotModel& model, DynamicsData& data, const Eigen::VectorXd& v) {
+  for (std::size_t i = 0; i < model.bodies.size(); ++i) {
+    const Body& b = model.bodies[i];
+    const int n = dofs(model, b);
+    const Vector6d vp =
+        b.parent < 0 ? Vector6d::Zero() : data.v[static_cast<std::size_t>(b.parent)];
+    Vector6d vj = Vector6d::Zero();
+    if (n > 0) {
+      vj = data.S[i].leftCols(n) * v.segment(model.joints[static_cast<std::size_t>(b.joint)].q, n);
+    }
+    data.v[i] = data.X[i] * vp + vj;
+    data.c[i] = crossMotion(data.v[i], vj);
+    data.articulated[i] = data.inertia[i];
+    data.bias[i] = crossForce(data.v[i], data.inertia[i] * data.v[i]);
+  }
+}
+
+/// ABA's second pass: articulated inertias and bias forces, leaves to root.
+void abaInertias(const RobotModel& model, DynamicsData& data, const Eigen::VectorXd& tau) {
+  for (std::size_t i = model.bodies.size(); i-- > 0;) {
+    const Body& b = model.bodies[i];
+    const int n = dofs(model, b);
+    Matrix6d ia = data.articulated[i];
+    Vector6d pa = data.bias[i];
+    if (n == 1) {
+      // One degree of freedom: D is a scalar.
+      const Vector6d S = data.S[i].col(0);
+      const Vector6d Ui = data.articulated[i] * S;
+      const double dinv = 1.0 / S.dot(Ui);
+      const double ui =
+          tau(model.joints[static_cast<std::size_t>(b.joint)].q) - S.dot(data.bias[i]);
+      data.U[i].col(0) = Ui;
+      data.Dinv[i](0, 0) = dinv;
+      data.u[i](0) = ui;
+      ia.noalias() -= dinv * Ui * Ui.transpose();
+      pa.noalias() += ia * data.c[i] + (dinv * ui) * Ui;
+    } else if (n == 6) {
+      // The free flyer: S is a permutation, D is the whole articulated inertia.
+      const Matrix6d& S = data.S[i];
+      data.U[i].noalias() = data.articulated[i] * S;
+      data.Dinv[i] = (S.transpose() * data.U[i]).inverse();
+      data.u[i] = tau.segment<6>(model.joints[static_cast<std::size_t>(b.joint)].q) -
+                  S.transpose() * data.bias[i];
+      ia.noalias() -= data.U[i] * data.Dinv[i] * data.U[i].transpose();
+      pa.noalias() += ia * data.c[i] + data.U[i] * (data.Dinv[i] * data.u[i]);
+    } else {
+      pa.noalias() += ia * data.c[i];
+    }
+    if (b.parent < 0) continue;
+    const auto p = static_cast<std::size_t>(b.parent);
+    data.articulated[p].noalias() += data.X[i].transpose() * ia * data.X[i];
+    data.bias[p].noalias() += data.X[i].transpose() * pa;
+  }
+}
+
+}  // namespace
+
+void aba(const RobotModel& model, DynamicsData& data, const Eigen::VectorXd& v,
+         const Eigen::VectorXd& tau, Eigen::Ref<Eigen::VectorXd> a, double g) {
+  abaVelocities(model, data, v);
+  abaInertias(model, data, tau);
+  Vector6d worldAcc = Vector6d::Zero();
+  worldAcc(5) = g;
+  for (std::size_t i = 0; i < model.bodies.size(); ++i) {
+    const Body& b = model.bodies[i];
+    const int n = dofs(model, b);
+    const Vector6d ap = b.parent < 0 ? worldAcc : data.a[static_cast<std::size_t>(b.parent)];
+    data.a[i] = data.X[i] * ap + data.c[i];
+    if (n == 0) continue;
+    const int q = model.joints[static_cast<std::size_t>(b.joint)].q;
+    if (n == 1) {
+      a(q) = data.Dinv[i](0, 0) * (data.u[i](0) - data.U[i].col(0).dot(data.a[i]));
+      data.a[i] += data.S[i].col(0) * a(q);
+    } else {
+      a.segment<6>(q) = data.Dinv[i] * (data.u[i] - data.U[i].transpose() * data.a[i]);
+      data.a[i] += data.S[i] * a.segment<6>(q);
+    }
   }
 }
 

@@ -18,11 +18,14 @@ using Matrix6d = Eigen::Matrix<double, 6, 6>;
 struct DynamicsData {
   explicit DynamicsData(const RobotModel& model);
   KinematicsData kin;
-  std::vector<Matrix6d> X;          ///< motion transform, parent frame -> body frame
-  std::vector<Matrix6d> S;          ///< motion subspace (first `dofs` columns used)
-  std::vector<Matrix6d> inertia;    ///< spatial inertia of each body, in its frame
-  std::vector<Matrix6d> composite;  ///< CRBA's composite inertias
-  std::vector<Vector6d> v, a, f;    ///< RNEA's body velocities, accelerations, forces
+  std::vector<Matrix6d> X;            ///< motion transform, parent frame -> body frame
+  std::vector<Matrix6d> S;            ///< motion subspace (first `dofs` columns used)
+  std::vector<Matrix6d> inertia;      ///< spatial inertia of each body, in its frame
+  std::vector<Matrix6d> composite;    ///< CRBA's composite inertias
+  std::vector<Vector6d> v, a, f;      ///< RNEA's body velocities, accelerations, forces
+  std::vector<Matrix6d> articulated;  ///< ABA's articulated-body inertias
+  std::vector<Matrix6d> U, Dinv;      ///< ABA's I^A S and (S^T I^A S)^-1 (leading blocks used)
+  std::vector<Vector6d> bias, c, u;   ///< ABA's bias forces, velocity-product accelerations, u
 };
 
 /// Body transforms and motion subspaces for configuration q (runs forwardKinematics).
@@ -31,6 +34,11 @@ void updateTransforms(const RobotModel& model, DynamicsData& data, const Eigen::
 /// tau = M(q) a + b(q, v), gravity (0, 0, -g) included; after updateTransforms.
 void rnea(const RobotModel& model, DynamicsData& data, const Eigen::VectorXd& v,
           const Eigen::VectorXd& a, Eigen::Ref<Eigen::VectorXd> tau, double g = 9.81);
+
+/// Forward dynamics: the accelerations a with M a + b(q, v) = tau (Featherstone's
+/// articulated-body algorithm); after updateTransforms.
+void aba(const RobotModel& model, DynamicsData& data, const Eigen::VectorXd& v,
+         const Eigen::VectorXd& tau, Eigen::Ref<Eigen::VectorXd> a, double g = 9.81);
 
 /// The joint-space inertia matrix M(q) (nv x nv); after updateTransforms.
 void crba(const RobotModel& model, DynamicsData& data, Eigen::Ref<Eigen::MatrixXd> M);

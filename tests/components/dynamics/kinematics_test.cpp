@@ -259,11 +259,41 @@ TEST_P(CorpusKinematics, RecursiveDynamicsAgreeWithTheReferenceAndAllocateNothin
     EXPECT_NEAR(power, half, 1e-5 * std::max(1.0, std::abs(half)));
   }
   const Eigen::VectorXd q = randomConfiguration(m, rng);
+  Eigen::VectorXd v = Eigen::VectorXd::Ones(m.nv);
+  Eigen::VectorXd acc(m.nv);
   test::AllocWindow window;
   updateTransforms(m, d, q);
   crba(m, d, M);
-  rnea(m, d, zero, zero, tau);
+  rnea(m, d, v, zero, tau);
+  aba(m, d, v, tau, acc);
   EXPECT_EQ(window.delta().total(), 0u);
+}
+
+TEST_P(CorpusKinematics, ForwardDynamicsInvertsInverseDynamics) {
+  const std::filesystem::path file = std::filesystem::path(SOT_ROBOTS_CORPUS) / GetParam().first;
+  if (!std::filesystem::exists(file)) GTEST_SKIP() << "no robots corpus beside the project";
+  ModelOptions o;
+  o.floatingBase = GetParam().second;
+  o.regularise = 1e-6;
+  o.triangleTolerance = 10.0;
+  const RobotModel m = loadUrdfFile(file.string(), o);
+  std::mt19937 rng(13);
+  std::normal_distribution<double> n(0.0, 1.0);
+  DynamicsData d(m);
+  Eigen::VectorXd tau(m.nv), back(m.nv);
+  for (int trial = 0; trial < 3; ++trial) {
+    const Eigen::VectorXd q = randomConfiguration(m, rng);
+    Eigen::VectorXd v(m.nv), acc(m.nv);
+    for (int i = 0; i < m.nv; ++i) {
+      v(i) = n(rng);
+      acc(i) = n(rng);
+    }
+    updateTransforms(m, d, q);
+    rnea(m, d, v, acc, tau);
+    aba(m, d, v, tau, back);
+    // Light links (1e-6 kg regularised bodies) make M badly conditioned: relative to its size.
+    EXPECT_LT((back - acc).cwiseAbs().maxCoeff(), 1e-6 * std::max(1.0, acc.cwiseAbs().maxCoeff()));
+  }
 }
 
 INSTANTIATE_TEST_SUITE_P(
