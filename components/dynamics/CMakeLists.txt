@@ -6,3 +6,5 @@ add_library(sot_dynamics_model STATIC
                               urdfdom::urdfdom_model sot_warnings)
         target_include_directories(sot_dynamics_model PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
             set_target_properties(sot_dynamics_model PROPERTIES POSITION_INDEPENDENT_CODE ON)
+
+sot_add_plugin(dynamics SOURCES dynamic_entity.cpp plugin.cpp LINK sot_dynamics_model)

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <fstream>
 #include <limits>
+#include <regex>
 #include <sot/error.hpp>
 #include <sstream>
 
@@ -219,7 +220,10 @@ void checkMassless(RobotModel& m, const ModelOptions& options, Checker& check) {
   }
   for (std::size_t i = 0; i < m.bodies.size(); ++i) {
     Body& b = m.bodies[i];
-    if (b.joint < 0 || subtree[i].mass > 0 || subtree[i].rotational.norm() > 0) continue;
+    if (b.joint < 0 || subtree[i].mass > 0) continue;
+    // Without mass, a sliding joint moves nothing; a turning one may still turn an inertia.
+    const bool prismatic = m.joints[static_cast<std::size_t>(b.joint)].type == JointType::Prismatic;
+    if (!prismatic && subtree[i].rotational.norm() > 0) continue;
     if (options.regularise > 0) {
       b.inertia.mass = options.regularise;
       b.inertia.rotational = Eigen::Matrix3d::Identity() * options.regularise * 1e-4;
@@ -299,16 +303,60 @@ const Frame* RobotModel::findFrame(const std::string& name) const {
   return nullptr;
 }
 
+/// What a non-finite attribute means, in the words of the checks above.
+std::string nonFinite(const std::string& tag, const std::string& attr, const std::string& value) {
+  if (tag == "mass") return "mass must be finite and >= 0, got " + value;
+  if (tag == "inertia") return "inertia has a non-finite entry (" + attr + " = " + value + ")";
+  if (tag == "axis") return "axis must be a finite, non-zero vector, got (" + value + ")";
+  if (tag == "origin") return "origin is not finite (" + attr + " = \"" + value + "\")";
+  if (tag == "limit") return attr + " limit is not finite, got " + value;
+  return "<" + tag + "> " + attr + " is not finite, got " + value;
+}
+
+/// urdfdom reads "nan" and "inf" as 0 (or zeroes a whole inertia) after a log line, or refuses
+/// the file without saying where: find non-finite numbers in the text, named by the link or
+/// joint around them.
+void checkNumbersInText(const std::string& xml, Checker& check) {
+  static const std::regex element(R"re(<(link|joint)\s+name\s*=\s*"([^"]*)")re");
+  static const std::regex bad(
+      R"re(<(\w+)\b[^<>]*?\b(\w+)\s*=\s*"([^"]*\b(nan|inf|infinity)\b[^"]*)")re",
+      std::regex::icase);
+  for (auto it = std::sregex_iterator(xml.begin(), xml.end(), bad); it != std::sregex_iterator();
+       ++it) {
+    // Names and file names are text: "inf" there is a word, not a number.
+    const std::string attr = (*it)[2].str();
+    if (attr == "name" || attr == "filename" || attr == "link" || attr == "joint" ||
+        attr == "type") {
+      continue;
+    }
+    std::string owner = "robot";
+    const auto at = it->position(0);
+    for (auto e = std::sregex_iterator(xml.begin(), xml.end(), element);
+         e != std::sregex_iterator() && e->position(0) <= at; ++e) {
+      owner = (*e)[1].str() + " \"" + (*e)[2].str() + "\"";
+    }
+    check.issue(owner + ": " + nonFinite((*it)[1].str(), (*it)[2].str(), (*it)[3].str()));
+  }
+}
+
 RobotModel parseUrdf(const std::string& xml, const std::string& label,
                      const ModelOptions& options) {
   const urdf::ModelInterfaceSharedPtr u = urdf::parseURDF(xml);
   if (!u || !u->getRoot()) {
+    Checker numbers(options);
+    checkNumbersInText(xml, numbers);
+    if (!numbers.issues().empty()) {
+      std::string text = label + ": invalid robot model:";
+      for (const auto& i : numbers.issues()) text += "\n  " + i;
+      throw Error(ErrorCode::InvalidArgument, text);
+    }
     throw Error(ErrorCode::InvalidArgument,
                 label +
                     ": not a valid URDF (urdfdom refused it: a revolute or prismatic joint "
                     "without <limit>, a cycle, a missing link, or malformed XML)");
   }
   Checker check(options);
+  checkNumbersInText(xml, check);
   std::vector<urdf::LinkSharedPtr> links;
   u->getLinks(links);
   for (const auto& l : links) check.link(*l);
@@ -316,10 +364,9 @@ RobotModel parseUrdf(const std::string& xml, const std::string& label,
   RobotModel m;
   m.name = u->getName();
   m.floatingBase = options.floatingBase;
-  if (check.issues().empty()) {
-    Builder(m, options).root(*u->getRoot());
-    checkMassless(m, options, check);
-  }
+  // Negative or odd values do not stop the walk: every problem is found in one pass.
+  Builder(m, options).root(*u->getRoot());
+  checkMassless(m, options, check);
   if (!check.issues().empty()) {
     std::string text = label + ": invalid robot model:";
     for (const auto& i : check.issues()) text += "\n  " + i;

@@ -1,4 +1,5 @@
-sot_add_test(dynamics_model_test SOURCES robot_model_test.cpp kinematics_test.cpp
-             ../../rt/alloc_counter.cpp LINK sot_dynamics_model)
+sot_add_test(dynamics_model_test SOURCES robot_model_test.cpp kinematics_test.cpp dynamic_entity_test.cpp
+             malformed_urdf_test.cpp ../../rt/alloc_counter.cpp LINK sot_dynamics_static sot_dynamics_model)
 target_compile_definitions(dynamics_model_test PRIVATE
-                           SOT_ROBOTS_CORPUS="${PROJECT_SOURCE_DIR}/../shared/robots-corpus")
+                           SOT_ROBOTS_CORPUS="${PROJECT_SOURCE_DIR}/../shared/robots-corpus"
+                           SOT_MALFORMED_URDF_DIR="${CMAKE_CURRENT_SOURCE_DIR}/malformed")

@@ -139,6 +139,11 @@ TEST(RobotModel, PhysicallyMeaninglessModelsAreRefusedNamingTheElement) {
   EXPECT_NE(refusal("<robot name=\"x\">").find("r.urdf: not a valid URDF"), std::string::npos);
 }
 
+TEST(RobotModel, ALinkNamedInfIsNotANumber) {
+  EXPECT_NO_THROW(
+      parseUrdf(robot(link("inf") + link("nan") + joint("j", "revolute", "inf", "nan")), "r.urdf"));
+}
+
 TEST(RobotModel, EveryProblemIsListedAtOnceAndMasslessBodiesCanBeRegularised) {
   const std::string two =
       refusal(robot(link("base", -1) + link("l", -2) + joint("j", "revolute", "base", "l")));

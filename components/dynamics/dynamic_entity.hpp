@@ -1,0 +1,61 @@
+#pragma once
+
+#include <map>
+#include <memory>
+#include <sot/entity.hpp>
+
+#include "rigid_body_dynamics.hpp"
+
+namespace sot::dynamics {
+
+/// The seed's sot-dynamic (contract section 5): a robot model from URDF. Inputs position,
+/// velocity and acceleration (size nv); outputs, per op-point NAME, its pose NAME and Jacobian
+/// JNAME (local frame, rows [linear; angular]); com, Jcom, inertia, dynamicDrift,
+/// gravityTorque and the limits. Every output is computed only when read: reading com alone
+/// runs forward kinematics, not the mass matrix.
+class Dynamic : public Entity {
+ public:
+  static constexpr const char* kDoc =
+      "Kinematics and dynamics of a robot from URDF: op-point poses and Jacobians, centre of "
+      "mass, inertia matrix, drift and gravity torques";
+
+  explicit Dynamic(const std::string& name);
+  ~Dynamic() override;
+  static ParamSchema paramSchema();
+
+  /// Adds op-point NAME on URDF link or joint FRAME (outputs NAME and JNAME).
+  void createOpPoint(const std::string& name, const std::string& frame);
+  const RobotModel& model() const { return *model_; }
+
+ protected:
+  void configure(const Params& params) override;
+
+ private:
+  struct OpPoint;
+  void kinematics(std::int64_t& stamp, Time t);
+  void checkSize(const Vector& v, const char* what) const;
+  std::string displayModel() const;
+
+  std::unique_ptr<RobotModel> model_;
+  std::unique_ptr<DynamicsData> data_;
+  Vector zero_;
+  std::map<std::string, std::unique_ptr<OpPoint>> opPoints_;
+
+  Input<Vector> position_{this, "position"};
+  Input<Vector> velocity_{this, "velocity"};
+  Input<Vector> acceleration_{this, "acceleration"};
+  /// Forward kinematics of `position`, shared by every output (its value counts the updates).
+  Output<std::int64_t> kinematics_{
+      this, "kinematics", [this](std::int64_t& n, Time t) { kinematics(n, t); }, {&position_}};
+  Output<Vector> com_;
+  Output<Matrix> jcom_;
+  Output<Matrix> inertia_;
+  Output<Vector> dynamicDrift_;
+  Output<Vector> gravityTorque_;
+  Output<Vector> lowerJl_{this, "lowerJl"};
+  Output<Vector> upperJl_{this, "upperJl"};
+  Output<Vector> upperVl_{this, "upperVl"};
+  Output<Vector> upperTl_{this, "upperTl"};
+};
+
+}  // namespace sot::dynamics

@@ -1,0 +1,15 @@
+<?xml version="1.0"?>
+<!-- link l has no inertial and is moved by revolute joint j -->
+<robot name="malformed">
+  <link name="base">
+    <inertial><origin xyz="0 0 0"/><mass value="1"/><inertia ixx="0.1" iyy="0.1" izz="0.1" ixy="0" ixz="0" iyz="0"/></inertial>
+  </link>
+  <link name="l"></link>
+  <joint name="j" type="revolute">
+    <parent link="base"/>
+    <child link="l"/>
+    <origin xyz="0 0 0.5" rpy="0 0 0"/>
+    <axis xyz="0 1 0"/>
+    <limit lower="-1" upper="1" velocity="2" effort="3"/>
+  </joint>
+</robot>

@@ -1,0 +1,5 @@
+<?xml version="1.0"?>
+<robot name="malformed">
+  <link name="base">
+    <inertial><mass value="1"/>
+</robot>

@@ -1,0 +1,15 @@
+<?xml version="1.0"?>
+<!-- link l has mass nan and is fixed to base, so it is not a moving massless body -->
+<robot name="malformed">
+  <link name="base">
+    <inertial><origin xyz="0 0 0"/><mass value="1"/><inertia ixx="0.1" iyy="0.1" izz="0.1" ixy="0" ixz="0" iyz="0"/></inertial>
+  </link>
+  <link name="l">
+    <inertial><origin xyz="0 0 0"/><mass value="nan"/><inertia ixx="0.1" iyy="0.1" izz="0.1" ixy="0" ixz="0" iyz="0"/></inertial>
+  </link>
+  <joint name="f" type="fixed">
+    <parent link="base"/>
+    <child link="l"/>
+    <origin xyz="0 0 0.5" rpy="0 0 0"/>
+  </joint>
+</robot>
