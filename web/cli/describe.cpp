@@ -61,7 +61,9 @@ void printParams(const ParamSchema& specs, const nlohmann::json& schema) {
     const nlohmann::json& p = schema["properties"][spec.name];
     std::printf("  %-16s %-12s default %-22s %s\n    %s\n", spec.name.c_str(),
                 paramTypeName(spec.type),
-                p.contains("default") ? p["default"].dump().c_str() : "(none)",
+                p.contains("default") ? p["default"].dump().c_str()
+                : spec.required       ? "(required)"
+                                      : "(none)",
                 constraint(p).c_str(), spec.doc.c_str());
   }
 }
