@@ -7,4 +7,5 @@ add_library(sot_dynamics_model STATIC
         target_include_directories(sot_dynamics_model PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
             set_target_properties(sot_dynamics_model PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
-sot_add_plugin(dynamics SOURCES dynamic_entity.cpp plugin.cpp LINK sot_dynamics_model)
+                sot_add_plugin(
+                    dynamics SOURCES dynamic_entity.cpp plugin.cpp LINK sot_dynamics_model)

@@ -4,12 +4,6 @@ namespace sot::dynamics {
 
 namespace {
 
-Eigen::Matrix3d skew(const Eigen::Vector3d& v) {
-  Eigen::Matrix3d s;
-  s << 0, -v.z(), v.y(), v.z(), 0, -v.x(), -v.y(), v.x(), 0;
-  return s;
-}
-
 /// Adds, to the world-frame rows of J (linear on top, then angular when `angular`), `weight`
 /// times the columns that move a point `p` fixed to body `body`: every joint from that body up
 /// to the root.
@@ -24,7 +18,7 @@ void pointColumns(const RobotModel& model, const KinematicsData& data, int body,
     if (j.type == JointType::FreeFlyer) {
       // v's base part is expressed in the base frame.
       J.block<3, 3>(0, j.q) += weight * t.linear();
-      J.block<3, 3>(0, j.q + 3) -= weight * skew(p - t.translation()) * t.linear();
+      J.block<3, 3>(0, j.q + 3) -= weight * crossMatrix(p - t.translation()) * t.linear();
       if (angular) J.block<3, 3>(3, j.q + 3) += weight * t.linear();
       continue;
     }
@@ -42,6 +36,12 @@ void pointColumns(const RobotModel& model, const KinematicsData& data, int body,
 
 KinematicsData::KinematicsData(const RobotModel& model)
     : bodyPose(model.bodies.size(), Eigen::Isometry3d::Identity()) {}
+
+Eigen::Matrix3d crossMatrix(const Eigen::Vector3d& v) {
+  Eigen::Matrix3d s;
+  s << 0, -v.z(), v.y(), v.z(), 0, -v.x(), -v.y(), v.x(), 0;
+  return s;
+}
 
 Eigen::Matrix3d rotationFromRpy(double roll, double pitch, double yaw) {
   return (Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()) *

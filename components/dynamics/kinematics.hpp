@@ -18,6 +18,9 @@ struct KinematicsData {
   std::vector<Eigen::Isometry3d> bodyPose;  ///< world pose of each body's joint frame
 };
 
+/// The matrix of v x . (skew-symmetric).
+Eigen::Matrix3d crossMatrix(const Eigen::Vector3d& v);
+
 /// The base's rotation from (roll, pitch, yaw).
 Eigen::Matrix3d rotationFromRpy(double roll, double pitch, double yaw);
 

@@ -4,25 +4,19 @@ namespace sot::dynamics {
 
 namespace {
 
-Eigen::Matrix3d skew(const Eigen::Vector3d& v) {
-  Eigen::Matrix3d s;
-  s << 0, -v.z(), v.y(), v.z(), 0, -v.x(), -v.y(), v.x(), 0;
-  return s;
-}
-
 /// Motion transform from frame A to frame B, where B sits at `pose` in A.
 Matrix6d motionTransform(const Eigen::Isometry3d& pose) {
   const Eigen::Matrix3d rt = pose.linear().transpose();
   Matrix6d x = Matrix6d::Zero();
   x.topLeftCorner<3, 3>() = rt;
   x.bottomRightCorner<3, 3>() = rt;
-  x.bottomLeftCorner<3, 3>() = -rt * skew(pose.translation());
+  x.bottomLeftCorner<3, 3>() = -rt * crossMatrix(pose.translation());
   return x;
 }
 
 /// [I_o, m c^; m c^T, m 1]: the body's inertia about its frame's origin.
 Matrix6d spatialInertia(const Inertia& in) {
-  const Eigen::Matrix3d c = skew(in.com);
+  const Eigen::Matrix3d c = crossMatrix(in.com);
   Matrix6d i;
   i.topLeftCorner<3, 3>() = in.rotational - in.mass * c * c;
   i.topRightCorner<3, 3>() = in.mass * c;

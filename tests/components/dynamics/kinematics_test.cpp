@@ -3,6 +3,7 @@
 #include <dynamics_reference.hpp>
 #include <filesystem>
 #include <kinematics.hpp>
+#include <optional>
 #include <random>
 #include <rigid_body_dynamics.hpp>
 
@@ -114,16 +115,25 @@ TEST(Kinematics, ATwoLinkArmMatchesItsClosedForm) {
   EXPECT_LT((centerOfMass(m, d) - com).norm(), 1e-14);
 }
 
-class CorpusKinematics : public ::testing::TestWithParam<std::pair<const char*, bool>> {};
+using CorpusRobot = std::pair<const char*, bool>;  ///< file in the corpus, floating base
 
-TEST_P(CorpusKinematics, JacobiansMatchFiniteDifferencesAndAllocateNothing) {
-  const std::filesystem::path file = std::filesystem::path(SOT_ROBOTS_CORPUS) / GetParam().first;
-  if (!std::filesystem::exists(file)) GTEST_SKIP() << "no robots corpus beside the project";
+/// The robot, loaded with the options its published model needs; nothing without the corpus.
+std::optional<RobotModel> corpusModel(const CorpusRobot& robot) {
+  const std::filesystem::path file = std::filesystem::path(SOT_ROBOTS_CORPUS) / robot.first;
+  if (!std::filesystem::exists(file)) return std::nullopt;
   ModelOptions o;
-  o.floatingBase = GetParam().second;
+  o.floatingBase = robot.second;
   o.regularise = 1e-6;
   o.triangleTolerance = 10.0;
-  const RobotModel m = loadUrdfFile(file.string(), o);
+  return loadUrdfFile(file.string(), o);
+}
+
+class CorpusKinematics : public ::testing::TestWithParam<CorpusRobot> {};
+
+TEST_P(CorpusKinematics, JacobiansMatchFiniteDifferencesAndAllocateNothing) {
+  const std::optional<RobotModel> loaded = corpusModel(GetParam());
+  if (!loaded) GTEST_SKIP() << "no robots corpus beside the project";
+  const RobotModel& m = *loaded;
   std::mt19937 rng(42);
   KinematicsData d(m);
   Eigen::MatrixXd J(6, m.nv);
@@ -178,13 +188,9 @@ double potentialEnergy(const RobotModel& m, const Eigen::VectorXd& q) {
 }
 
 TEST_P(CorpusKinematics, ReferenceDynamicsMatchEnergies) {
-  const std::filesystem::path file = std::filesystem::path(SOT_ROBOTS_CORPUS) / GetParam().first;
-  if (!std::filesystem::exists(file)) GTEST_SKIP() << "no robots corpus beside the project";
-  ModelOptions o;
-  o.floatingBase = GetParam().second;
-  o.regularise = 1e-6;
-  o.triangleTolerance = 10.0;
-  const RobotModel m = loadUrdfFile(file.string(), o);
+  const std::optional<RobotModel> loaded = corpusModel(GetParam());
+  if (!loaded) GTEST_SKIP() << "no robots corpus beside the project";
+  const RobotModel& m = *loaded;
   std::mt19937 rng(7);
   std::normal_distribution<double> n(0.0, 1.0);
   KinematicsData d(m);
@@ -215,13 +221,9 @@ TEST_P(CorpusKinematics, ReferenceDynamicsMatchEnergies) {
 }
 
 TEST_P(CorpusKinematics, RecursiveDynamicsAgreeWithTheReferenceAndAllocateNothing) {
-  const std::filesystem::path file = std::filesystem::path(SOT_ROBOTS_CORPUS) / GetParam().first;
-  if (!std::filesystem::exists(file)) GTEST_SKIP() << "no robots corpus beside the project";
-  ModelOptions o;
-  o.floatingBase = GetParam().second;
-  o.regularise = 1e-6;
-  o.triangleTolerance = 10.0;
-  const RobotModel m = loadUrdfFile(file.string(), o);
+  const std::optional<RobotModel> loaded = corpusModel(GetParam());
+  if (!loaded) GTEST_SKIP() << "no robots corpus beside the project";
+  const RobotModel& m = *loaded;
   std::mt19937 rng(11);
   std::normal_distribution<double> n(0.0, 1.0);
   DynamicsData d(m);
@@ -270,13 +272,9 @@ TEST_P(CorpusKinematics, RecursiveDynamicsAgreeWithTheReferenceAndAllocateNothin
 }
 
 TEST_P(CorpusKinematics, ForwardDynamicsInvertsInverseDynamics) {
-  const std::filesystem::path file = std::filesystem::path(SOT_ROBOTS_CORPUS) / GetParam().first;
-  if (!std::filesystem::exists(file)) GTEST_SKIP() << "no robots corpus beside the project";
-  ModelOptions o;
-  o.floatingBase = GetParam().second;
-  o.regularise = 1e-6;
-  o.triangleTolerance = 10.0;
-  const RobotModel m = loadUrdfFile(file.string(), o);
+  const std::optional<RobotModel> loaded = corpusModel(GetParam());
+  if (!loaded) GTEST_SKIP() << "no robots corpus beside the project";
+  const RobotModel& m = *loaded;
   std::mt19937 rng(13);
   std::normal_distribution<double> n(0.0, 1.0);
   DynamicsData d(m);
