@@ -46,6 +46,13 @@ Eigen::Vector3d rotationVector(const Eigen::Matrix3d& r) {
   return a.angle() * a.axis();
 }
 
+/// q moved by h along the k-th velocity direction.
+Eigen::VectorXd along(const RobotModel& m, const Eigen::VectorXd& q, int k, double h) {
+  Eigen::VectorXd v = Eigen::VectorXd::Zero(m.nv);
+  v(k) = h;
+  return integrate(m, q, v);
+}
+
 /// Central differences of a frame's pose, expressed in the frame, along each velocity direction.
 Eigen::MatrixXd numericJacobian(const RobotModel& m, const Eigen::VectorXd& q, const Frame& f) {
   constexpr double h = 1e-6;
@@ -56,9 +63,7 @@ Eigen::MatrixXd numericJacobian(const RobotModel& m, const Eigen::VectorXd& q, c
   for (int k = 0; k < m.nv; ++k) {
     Eigen::Isometry3d t[2];
     for (int s = 0; s < 2; ++s) {
-      Eigen::VectorXd v = Eigen::VectorXd::Zero(m.nv);
-      v(k) = s == 0 ? h : -h;
-      forwardKinematics(m, d, integrate(m, q, v));
+      forwardKinematics(m, d, along(m, q, k, s == 0 ? h : -h));
       t[s] = framePose(d, f);
     }
     J.block<3, 1>(0, k) =
@@ -77,9 +82,7 @@ Eigen::MatrixXd numericComJacobian(const RobotModel& m, const Eigen::VectorXd& q
   for (int k = 0; k < m.nv; ++k) {
     Eigen::Vector3d c[2];
     for (int s = 0; s < 2; ++s) {
-      Eigen::VectorXd v = Eigen::VectorXd::Zero(m.nv);
-      v(k) = s == 0 ? h : -h;
-      forwardKinematics(m, d, integrate(m, q, v));
+      forwardKinematics(m, d, along(m, q, k, s == 0 ? h : -h));
       c[s] = centerOfMass(m, d);
     }
     J.col(k) = (c[0] - c[1]) / (2 * h);
@@ -210,10 +213,8 @@ TEST_P(CorpusKinematics, ReferenceDynamicsMatchEnergies) {
     gravityTorqueReference(m, d, ref, g);
     for (int k = 0; k < m.nv; ++k) {
       constexpr double h = 1e-6;
-      Eigen::VectorXd e = Eigen::VectorXd::Zero(m.nv);
-      e(k) = h;
       const double dv =
-          (potentialEnergy(m, integrate(m, q, e)) - potentialEnergy(m, integrate(m, q, -e))) /
+          (potentialEnergy(m, along(m, q, k, h)) - potentialEnergy(m, along(m, q, k, -h))) /
           (2 * h);
       ASSERT_NEAR(g(k), dv, 1e-5 * std::max(1.0, std::abs(dv))) << "coordinate " << k;
     }
