@@ -1,5 +1,7 @@
 #include "dynamic_entity.hpp"
 
+#include <functional>
+#include <limits>
 #include <sot/error.hpp>
 #include <sstream>
 
@@ -11,19 +13,26 @@ struct Dynamic::OpPoint {
         pose(&owner, name,
              [this, &owner](Homogeneous& m, Time t) {
                owner.kinematics_(t);
-               m = framePose(owner.data_->kin, frame).matrix();
+               m = owner.engine_->framePose(frame).matrix();
              },
              {&owner.kinematics_}),
-        jacobian(&owner, "J" + name,
-                 [this, &owner](Matrix& j, Time t) {
-                   owner.kinematics_(t);
-                   j.resize(6, owner.model_->nv);
-                   frameJacobian(*owner.model_, owner.data_->kin, frame, j);
-                 },
-                 {&owner.kinematics_}) {}
+        jacobian(&owner, "J" + name, jacobianFunction(owner, JacobianFrame::Local),
+                 {&owner.kinematics_}),
+        worldJacobian(&owner, "J" + name + "_world",
+                      jacobianFunction(owner, JacobianFrame::WorldAligned), {&owner.kinematics_}) {}
+
+  std::function<void(Matrix&, Time)> jacobianFunction(Dynamic& owner, JacobianFrame reference) {
+    return [this, &owner, reference](Matrix& j, Time t) {
+      owner.kinematics_(t);
+      j.resize(6, owner.model_->nv);
+      owner.engine_->frameJacobian(frame, reference, j);
+    };
+  }
+
   Frame frame;
   Output<Homogeneous> pose;
   Output<Matrix> jacobian;
+  Output<Matrix> worldJacobian;
 };
 
 Dynamic::Dynamic(const std::string& name)
@@ -31,21 +40,21 @@ Dynamic::Dynamic(const std::string& name)
       com_(this, "com",
            [this](Vector& c, Time t) {
              kinematics_(t);
-             c = centerOfMass(*model_, data_->kin);
+             c = engine_->centerOfMass();
            },
            {&kinematics_}),
       jcom_(this, "Jcom",
             [this](Matrix& j, Time t) {
               kinematics_(t);
               j.resize(3, model_->nv);
-              comJacobian(*model_, data_->kin, j);
+              engine_->comJacobian(j);
             },
             {&kinematics_}),
       inertia_(this, "inertia",
                [this](Matrix& m, Time t) {
                  kinematics_(t);
                  m.resize(model_->nv, model_->nv);
-                 crba(*model_, *data_, m);
+                 engine_->massMatrix(m);
                },
                {&kinematics_}),
       dynamicDrift_(this, "dynamicDrift",
@@ -54,16 +63,33 @@ Dynamic::Dynamic(const std::string& name)
                       const Vector& v = velocity_(t);
                       checkSize(v, "velocity");
                       b.resize(model_->nv);
-                      rnea(*model_, *data_, v, zero_, b);
+                      engine_->inverseDynamics(v, zero_, b);
                     },
                     {&kinematics_, &velocity_}),
       gravityTorque_(this, "gravityTorque",
                      [this](Vector& g, Time t) {
                        kinematics_(t);
                        g.resize(model_->nv);
-                       rnea(*model_, *data_, zero_, zero_, g);
+                       engine_->inverseDynamics(zero_, zero_, g);
                      },
-                     {&kinematics_}) {
+                     {&kinematics_}),
+      momenta_(this, "momenta",
+               [this](Vector& h, Time t) {
+                 kinematics_(t);
+                 const Vector& v = velocity_(t);
+                 checkSize(v, "velocity");
+                 h = engine_->centroidalMomentum(v);
+               },
+               {&kinematics_, &velocity_}),
+      jmomenta_(this, "Jmomenta",
+                [this](Matrix& a, Time t) {
+                  kinematics_(t);
+                  a.resize(6, model_->nv);
+                  engine_->centroidalMatrix(a);
+                },
+                {&kinematics_}),
+      zmp_(this, "zmp", [this](Vector& p, Time t) { zmp(p, t); },
+           {&kinematics_, &velocity_, &acceleration_}) {
   addCommand("createOpPoint", "Create op-point NAME on URDF link or joint FRAME",
              [this](const std::string& n, const std::string& f) { createOpPoint(n, f); });
   addCommand("getJointNames", "Joint names in the order of q", [this] {
@@ -91,9 +117,11 @@ ParamSchema Dynamic::paramSchema() {
 void Dynamic::configure(const Params& params) {
   ModelOptions o;
   o.floatingBase = params.getBool("floating_base");
-  model_ = std::make_unique<RobotModel>(loadUrdfFile(params.getString("urdf"), o));
-  data_ = std::make_unique<DynamicsData>(*model_);
+  const std::string urdf = params.getString("urdf");
+  model_ = std::make_shared<const RobotModel>(loadUrdfFile(urdf, o));
+  engine_ = makeEngine(model_, urdf);
   zero_ = Vector::Zero(model_->nv);
+  tau_ = Vector::Zero(model_->nv);
   lowerJl_.write(model_->lowerJl, kNever);
   upperJl_.write(model_->upperJl, kNever);
   upperVl_.write(model_->upperVl, kNever);
@@ -124,11 +152,41 @@ void Dynamic::checkSize(const Vector& v, const char* what) const {
   }
 }
 
+std::unique_ptr<Engine> Dynamic::makeEngine(std::shared_ptr<const RobotModel> model,
+                                            const std::string& /*urdf*/) {
+  return makeNativeEngine(std::move(model));
+}
+
 void Dynamic::kinematics(std::int64_t& stamp, Time t) {
   const Vector& q = position_(t);
   checkSize(q, "position");
-  updateTransforms(*model_, *data_, q);
+  if (!q.allFinite()) throw Error(ErrorCode::InvalidArgument, "position is not finite");
+  engine_->setPosition(q);
   ++stamp;
+}
+
+void Dynamic::zmp(Vector& p, Time t) {
+  if (!model_->floatingBase) {
+    throw Error(ErrorCode::InvalidArgument, "zmp needs a floating base (param floating_base)");
+  }
+  kinematics_(t);
+  const Vector& v = velocity_(t);
+  const Vector& a = acceleration_(t);
+  checkSize(v, "velocity");
+  checkSize(a, "acceleration");
+  engine_->inverseDynamics(v, a, tau_);
+  // The base's generalised force is the wrench the ground must supply: force and moment about
+  // the base origin, in the base frame. The ZMP is where that wrench's moment has no horizontal
+  // part on the plane z = 0.
+  const Eigen::Isometry3d base = engine_->framePose(model_->frames.front());
+  const Eigen::Vector3d f = base.linear() * tau_.head<3>();
+  const Eigen::Vector3d n = base.linear() * tau_.segment<3>(3) + base.translation().cross(f);
+  p.resize(3);
+  if (f.z() <= 0) {
+    p.setConstant(std::numeric_limits<double>::quiet_NaN());
+    return;
+  }
+  p << -n.y() / f.z(), n.x() / f.z(), 0.0;
 }
 
 std::string Dynamic::displayModel() const {

@@ -4,15 +4,17 @@
 #include <memory>
 #include <sot/entity.hpp>
 
-#include "rigid_body_dynamics.hpp"
+#include "engine.hpp"
 
 namespace sot::dynamics {
 
 /// The seed's sot-dynamic (contract section 5): a robot model from URDF. Inputs position,
 /// velocity and acceleration (size nv); outputs, per op-point NAME, its pose NAME and Jacobian
-/// JNAME (local frame, rows [linear; angular]); com, Jcom, inertia, dynamicDrift,
-/// gravityTorque and the limits. Every output is computed only when read: reading com alone
-/// runs forward kinematics, not the mass matrix.
+/// JNAME (local frame, rows [linear; angular]) and JNAME_world (world axes); com, Jcom, inertia,
+/// dynamicDrift, gravityTorque, the centroidal momentum (momenta, Jmomenta), zmp (floating
+/// base) and the limits. Every output is computed only when read: reading com alone runs
+/// forward kinematics, not the mass matrix. The native engine computes them; DynamicSimbody
+/// swaps in the Simbody twin.
 class Dynamic : public Entity {
  public:
   static constexpr const char* kDoc =
@@ -29,16 +31,21 @@ class Dynamic : public Entity {
 
  protected:
   void configure(const Params& params) override;
+  /// The engine behind the outputs, built once the model is loaded from `urdf`.
+  virtual std::unique_ptr<Engine> makeEngine(std::shared_ptr<const RobotModel> model,
+                                             const std::string& urdf);
 
  private:
   struct OpPoint;
   void kinematics(std::int64_t& stamp, Time t);
   void checkSize(const Vector& v, const char* what) const;
+  void zmp(Vector& p, Time t);
   std::string displayModel() const;
 
-  std::unique_ptr<RobotModel> model_;
-  std::unique_ptr<DynamicsData> data_;
+  std::shared_ptr<const RobotModel> model_;
+  std::unique_ptr<Engine> engine_;
   Vector zero_;
+  Vector tau_;
   std::map<std::string, std::unique_ptr<OpPoint>> opPoints_;
 
   Input<Vector> position_{this, "position"};
@@ -52,6 +59,9 @@ class Dynamic : public Entity {
   Output<Matrix> inertia_;
   Output<Vector> dynamicDrift_;
   Output<Vector> gravityTorque_;
+  Output<Vector> momenta_;
+  Output<Matrix> jmomenta_;
+  Output<Vector> zmp_;
   Output<Vector> lowerJl_{this, "lowerJl"};
   Output<Vector> upperJl_{this, "upperJl"};
   Output<Vector> upperVl_{this, "upperVl"};

@@ -76,10 +76,11 @@ Eigen::Isometry3d framePose(const KinematicsData& data, const Frame& frame) {
 }
 
 void frameJacobian(const RobotModel& model, const KinematicsData& data, const Frame& frame,
-                   Eigen::Ref<Eigen::MatrixXd> J) {
+                   Eigen::Ref<Eigen::MatrixXd> J, bool local) {
   J.setZero();
   const Eigen::Isometry3d pose = framePose(data, frame);
   pointColumns(model, data, frame.body, pose.translation(), 1.0, true, J);
+  if (!local) return;
   const Eigen::Matrix3d toLocal = pose.linear().transpose();
   for (Eigen::Index c = 0; c < J.cols(); ++c) {
     J.block<3, 1>(0, c) = toLocal * J.block<3, 1>(0, c);

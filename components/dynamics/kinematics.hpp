@@ -30,10 +30,11 @@ void forwardKinematics(const RobotModel& model, KinematicsData& data, const Eige
 /// World pose of a frame, after forwardKinematics.
 Eigen::Isometry3d framePose(const KinematicsData& data, const Frame& frame);
 
-/// The 6 x nv Jacobian of a frame, rows [linear; angular] expressed in the frame itself (as
-/// sot-dynamic's op-point Jacobians), after forwardKinematics. `J` must be 6 x nv.
+/// The 6 x nv Jacobian of a frame, rows [linear; angular] of the frame's origin, expressed in
+/// the frame itself (as sot-dynamic's op-point Jacobians) or, with `local` false, in world
+/// axes; after forwardKinematics. `J` must be 6 x nv.
 void frameJacobian(const RobotModel& model, const KinematicsData& data, const Frame& frame,
-                   Eigen::Ref<Eigen::MatrixXd> J);
+                   Eigen::Ref<Eigen::MatrixXd> J, bool local = true);
 
 /// Centre of mass in the world, and its 3 x nv Jacobian (into `J`, 3 x nv).
 Eigen::Vector3d centerOfMass(const RobotModel& model, const KinematicsData& data);

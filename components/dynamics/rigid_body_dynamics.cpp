@@ -205,16 +205,75 @@ void aba(const RobotModel& model, DynamicsData& data, const Eigen::VectorXd& v,
   }
 }
 
-void crba(const RobotModel& model, DynamicsData& data, Eigen::Ref<Eigen::MatrixXd> M) {
-  M.setZero();
+namespace {
+
+/// Each body's velocity (its own frame) for joint velocities v, into data.v.
+void bodyVelocities(const RobotModel& model, DynamicsData& data, const Eigen::VectorXd& v) {
+  for (std::size_t i = 0; i < model.bodies.size(); ++i) {
+    const Body& b = model.bodies[i];
+    const int n = dofs(model, b);
+    data.v[i] = b.parent < 0 ? Vector6d::Zero().eval()
+                             : (data.X[i] * data.v[static_cast<std::size_t>(b.parent)]).eval();
+    if (n > 0) {
+      const int q = model.joints[static_cast<std::size_t>(b.joint)].q;
+      data.v[i].noalias() += data.S[i].leftCols(n) * v.segment(q, n);
+    }
+  }
+}
+
+/// The inertia of each body's subtree, in the body's frame, into data.composite.
+void compositeInertias(const RobotModel& model, DynamicsData& data) {
   for (std::size_t i = 0; i < model.bodies.size(); ++i) data.composite[i] = data.inertia[i];
   for (std::size_t i = model.bodies.size(); i-- > 0;) {
+    const int p = model.bodies[i].parent;
+    if (p < 0) continue;
+    data.composite[static_cast<std::size_t>(p)].noalias() +=
+        data.X[i].transpose() * data.composite[i] * data.X[i];
+  }
+}
+
+/// A spatial force [moment; force] in the frame of a body at `pose`, as (force; moment about
+/// `point`) in world axes.
+Vector6d worldWrench(const Eigen::Isometry3d& pose, const Vector6d& f,
+                     const Eigen::Vector3d& point) {
+  Vector6d out;
+  out.head<3>() = pose.linear() * f.tail<3>();
+  out.tail<3>() =
+      pose.linear() * f.head<3>() + (pose.translation() - point).cross(out.head<3>().eval());
+  return out;
+}
+
+}  // namespace
+
+Vector6d centroidalMomentum(const RobotModel& model, DynamicsData& data, const Eigen::VectorXd& v) {
+  bodyVelocities(model, data, v);
+  const Eigen::Vector3d c = centerOfMass(model, data.kin);
+  Vector6d h = Vector6d::Zero();
+  for (std::size_t i = 0; i < model.bodies.size(); ++i) {
+    h += worldWrench(data.kin.bodyPose[i], data.inertia[i] * data.v[i], c);
+  }
+  return h;
+}
+
+void centroidalMatrix(const RobotModel& model, DynamicsData& data, Eigen::Ref<Eigen::MatrixXd> A) {
+  compositeInertias(model, data);
+  const Eigen::Vector3d c = centerOfMass(model, data.kin);
+  for (std::size_t i = 0; i < model.bodies.size(); ++i) {
     const Body& b = model.bodies[i];
-    const int p = b.parent;
-    if (p >= 0) {
-      data.composite[static_cast<std::size_t>(p)].noalias() +=
-          data.X[i].transpose() * data.composite[i] * data.X[i];
+    const int n = dofs(model, b);
+    if (n == 0) continue;
+    const int q = model.joints[static_cast<std::size_t>(b.joint)].q;
+    for (int k = 0; k < n; ++k) {
+      A.col(q + k) = worldWrench(data.kin.bodyPose[i], data.composite[i] * data.S[i].col(k), c);
     }
+  }
+}
+
+void crba(const RobotModel& model, DynamicsData& data, Eigen::Ref<Eigen::MatrixXd> M) {
+  M.setZero();
+  compositeInertias(model, data);
+  for (std::size_t i = model.bodies.size(); i-- > 0;) {
+    const Body& b = model.bodies[i];
     const int n = dofs(model, b);
     if (n == 0) continue;
     const int qi = model.joints[static_cast<std::size_t>(b.joint)].q;

@@ -43,4 +43,12 @@ void aba(const RobotModel& model, DynamicsData& data, const Eigen::VectorXd& v,
 /// The joint-space inertia matrix M(q) (nv x nv); after updateTransforms.
 void crba(const RobotModel& model, DynamicsData& data, Eigen::Ref<Eigen::MatrixXd> M);
 
+/// The centroidal momentum (linear; angular about the centre of mass, world axes), from the
+/// bodies' velocities; after updateTransforms.
+Vector6d centroidalMomentum(const RobotModel& model, DynamicsData& data, const Eigen::VectorXd& v);
+
+/// The centroidal momentum matrix A (6 x nv, rows as centroidalMomentum's), from the composite
+/// inertias; after updateTransforms.
+void centroidalMatrix(const RobotModel& model, DynamicsData& data, Eigen::Ref<Eigen::MatrixXd> A);
+
 }  // namespace sot::dynamics

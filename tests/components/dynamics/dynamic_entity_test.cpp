@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include <dynamic_entity.hpp>
+#include <kinematics.hpp>
 #include <filesystem>
 #include <random>
 #include <sot/deployment.hpp>
