@@ -1,12 +1,15 @@
 #include <gtest/gtest.h>
 
 #include <dynamic_entity.hpp>
-#include <kinematics.hpp>
 #include <filesystem>
+#include <kinematics.hpp>
+#include <memory>
 #include <random>
 #include <sot/deployment.hpp>
 #include <sot/plugin.hpp>
 #include <sot/plugin_loader.hpp>
+
+#include "test_models.hpp"
 
 SOT_PLUGIN_DECLARE(dynamics);
 
@@ -78,6 +81,73 @@ TEST_F(DynamicTest, ADeploymentBuildsItWithItsOpPoints) {
              g->pool.signal("dyn.gravityTorque").peek().asVector())
                 .norm(),
             1e-12);
+}
+
+/// The ZMP from the rate of change of the centroidal momentum (central differences along the
+/// motion): the ground wrench is f = dh/dt + m g z, moment dL/dt about the CoM.
+Eigen::Vector3d zmpFromMomentumRate(const std::shared_ptr<const RobotModel>& m,
+                                    const Eigen::VectorXd& q, const Eigen::VectorXd& v,
+                                    const Eigen::VectorXd& a) {
+  constexpr double h = 1e-6;
+  const auto engine = makeNativeEngine(m);
+  Vector6d momentum[2];
+  for (int s = 0; s < 2; ++s) {
+    const double dt = s == 0 ? h : -h;
+    engine->setPosition(robots::integrate(*m, q, dt * v));
+    momentum[s] = engine->centroidalMomentum(v + dt * a);
+  }
+  const Vector6d rate = (momentum[0] - momentum[1]) / (2 * h);
+  engine->setPosition(q);
+  const Eigen::Vector3d c = engine->centerOfMass();
+  const Eigen::Vector3d f = rate.head<3>() + Eigen::Vector3d(0, 0, 9.81 * m->totalMass);
+  const Eigen::Vector3d n = rate.tail<3>() + c.cross(f);
+  return {-n.y() / f.z(), n.x() / f.z(), 0.0};
+}
+
+TEST_F(DynamicTest, TheZmpIsWhereTheMomentumRateSaysAndTheCoMAtRest) {
+  const std::filesystem::path file =
+      std::filesystem::path(SOT_ROBOTS_CORPUS) / "simple_humanoid_description/simple_humanoid.urdf";
+  Pool pool;
+  Entity& e = pool.create(factory_, "Dynamic", "dyn");
+  Params p;
+  p.set("urdf", file.string());
+  p.set("floating_base", true);
+  e.applyParams(p);
+  ModelOptions o;
+  o.floatingBase = true;
+  const auto model = std::make_shared<const RobotModel>(loadUrdfFile(file.string(), o));
+  unsigned seed = 21;
+  Eigen::VectorXd q = robots::randomConfiguration(*model, seed);
+  q.segment<3>(3) *= 0.2;  // roughly upright, so the ground pushes up
+  const Eigen::VectorXd zero = Eigen::VectorXd::Zero(model->nv);
+  e.signal("position").setValue(Value(Vector(q)));
+  e.signal("velocity").setValue(Value(Vector(zero)));
+  e.signal("acceleration").setValue(Value(Vector(zero)));
+  const Vector com = e.signal("com").read(1).asVector();
+  const Vector still = e.signal("zmp").read(1).asVector();
+  EXPECT_LT((still.head<2>() - com.head<2>()).norm(), 1e-12);
+  EXPECT_EQ(still.z(), 0.0);
+  const Eigen::VectorXd v = 0.3 * robots::randomVelocity(*model, seed);
+  const Eigen::VectorXd a = 0.3 * robots::randomVelocity(*model, seed);
+  e.signal("velocity").setValue(Value(Vector(v)));
+  e.signal("acceleration").setValue(Value(Vector(a)));
+  const Vector moving = e.signal("zmp").read(2).asVector();
+  EXPECT_GT((moving - still).norm(), 1e-3);  // the motion moves it
+  EXPECT_LT((moving - zmpFromMomentumRate(model, q, v, a)).norm(), 1e-6);
+}
+
+TEST_F(DynamicTest, AFixedBaseHasNoZmp) {
+  Pool pool;
+  Entity& e = pool.create(factory_, "Dynamic", "dyn");
+  Params p;
+  p.set("urdf", kPanda.string());
+  p.set("floating_base", false);
+  e.applyParams(p);
+  const Vector zero = Vector::Zero(9);
+  for (const char* s : {"position", "velocity", "acceleration"}) {
+    e.signal(s).setValue(Value(zero));
+  }
+  EXPECT_THROW(e.signal("zmp").read(1), Error);
 }
 
 }  // namespace

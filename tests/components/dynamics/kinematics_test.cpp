@@ -8,43 +8,19 @@
 #include <rigid_body_dynamics.hpp>
 
 #include "../../rt/alloc_counter.hpp"
+#include "test_models.hpp"
 
 namespace sot::dynamics {
 namespace {
 
-/// Joint angles inside the limits, a base anywhere, away from the roll-pitch-yaw singularity.
-Eigen::VectorXd randomConfiguration(const RobotModel& m, std::mt19937& rng) {
-  std::uniform_real_distribution<double> u(-1.0, 1.0);
-  Eigen::VectorXd q(m.nq);
-  for (int i = 0; i < m.nq; ++i) {
-    const double lo = std::max(m.lowerJl(i), -1.5);
-    const double hi = std::min(m.upperJl(i), 1.5);
-    q(i) = lo + (hi - lo) * 0.5 * (u(rng) + 1.0);
-  }
-  if (m.floatingBase) q.segment<3>(3) *= 0.6;
-  return q;
-}
-
-/// q moved along velocity v for one unit of time: the base's twist in its own frame.
-Eigen::VectorXd integrate(const RobotModel& m, const Eigen::VectorXd& q, const Eigen::VectorXd& v) {
-  Eigen::VectorXd out = q + v;
-  if (!m.floatingBase) return out;
-  const Eigen::Matrix3d r = rotationFromRpy(q(3), q(4), q(5));
-  out.head<3>() = q.head<3>() + r * v.head<3>();
-  const Eigen::Vector3d w = v.segment<3>(3);
-  const Eigen::Matrix3d r2 =
-      r * (w.norm() > 0 ? Eigen::AngleAxisd(w.norm(), w.normalized()).toRotationMatrix()
-                        : Eigen::Matrix3d::Identity());
-  out(3) = std::atan2(r2(2, 1), r2(2, 2));
-  out(4) = -std::asin(r2(2, 0));
-  out(5) = std::atan2(r2(1, 0), r2(0, 0));
-  return out;
-}
-
-Eigen::Vector3d rotationVector(const Eigen::Matrix3d& r) {
-  const Eigen::AngleAxisd a(r);
-  return a.angle() * a.axis();
-}
+using robots::allRobots;
+using robots::integrate;
+using robots::loadTestRobot;
+using robots::randomConfiguration;
+using robots::randomVelocity;
+using robots::robotLabel;
+using robots::rotationVector;
+using robots::TestRobot;
 
 /// q moved by h along the k-th velocity direction.
 Eigen::VectorXd along(const RobotModel& m, const Eigen::VectorXd& q, int k, double h) {
@@ -118,31 +94,16 @@ TEST(Kinematics, ATwoLinkArmMatchesItsClosedForm) {
   EXPECT_LT((centerOfMass(m, d) - com).norm(), 1e-14);
 }
 
-using CorpusRobot = std::pair<const char*, bool>;  ///< file in the corpus, floating base
-
-/// The robot, loaded with the options its published model needs; nothing without the corpus.
-std::optional<RobotModel> corpusModel(const CorpusRobot& robot) {
-  const std::filesystem::path file = std::filesystem::path(SOT_ROBOTS_CORPUS) / robot.first;
-  if (!std::filesystem::exists(file)) return std::nullopt;
-  ModelOptions o;
-  o.floatingBase = robot.second;
-  o.regularise = 1e-6;
-  o.triangleTolerance = 10.0;
-  return loadUrdfFile(file.string(), o);
-}
-
-class CorpusKinematics : public ::testing::TestWithParam<CorpusRobot> {};
+class CorpusKinematics : public ::testing::TestWithParam<TestRobot> {};
 
 TEST_P(CorpusKinematics, JacobiansMatchFiniteDifferencesAndAllocateNothing) {
-  const std::optional<RobotModel> loaded = corpusModel(GetParam());
-  if (!loaded) GTEST_SKIP() << "no robots corpus beside the project";
-  const RobotModel& m = *loaded;
-  std::mt19937 rng(42);
+  const RobotModel m = loadTestRobot(GetParam());
+  unsigned seed = 42;
   KinematicsData d(m);
   Eigen::MatrixXd J(6, m.nv);
   Eigen::MatrixXd Jcom(3, m.nv);
   for (int trial = 0; trial < 3; ++trial) {
-    const Eigen::VectorXd q = randomConfiguration(m, rng);
+    const Eigen::VectorXd q = randomConfiguration(m, seed);
     for (const Frame& f : m.frames) {
       if (f.body == 0 && !m.floatingBase) continue;
       forwardKinematics(m, d, q);
@@ -153,7 +114,7 @@ TEST_P(CorpusKinematics, JacobiansMatchFiniteDifferencesAndAllocateNothing) {
     comJacobian(m, d, Jcom);
     EXPECT_LT((Jcom - numericComJacobian(m, q)).cwiseAbs().maxCoeff(), 1e-6);
   }
-  const Eigen::VectorXd q = randomConfiguration(m, rng);
+  const Eigen::VectorXd q = randomConfiguration(m, seed);
   test::AllocWindow window;
   forwardKinematics(m, d, q);
   for (const Frame& f : m.frames) frameJacobian(m, d, f, J);
@@ -191,19 +152,15 @@ double potentialEnergy(const RobotModel& m, const Eigen::VectorXd& q) {
 }
 
 TEST_P(CorpusKinematics, ReferenceDynamicsMatchEnergies) {
-  const std::optional<RobotModel> loaded = corpusModel(GetParam());
-  if (!loaded) GTEST_SKIP() << "no robots corpus beside the project";
-  const RobotModel& m = *loaded;
-  std::mt19937 rng(7);
-  std::normal_distribution<double> n(0.0, 1.0);
+  const RobotModel m = loadTestRobot(GetParam());
+  unsigned seed = 7;
   KinematicsData d(m);
   ReferenceData ref(m);
   Eigen::MatrixXd M(m.nv, m.nv);
   Eigen::VectorXd g(m.nv);
   for (int trial = 0; trial < 3; ++trial) {
-    const Eigen::VectorXd q = randomConfiguration(m, rng);
-    Eigen::VectorXd v(m.nv);
-    for (int i = 0; i < m.nv; ++i) v(i) = n(rng);
+    const Eigen::VectorXd q = randomConfiguration(m, seed);
+    const Eigen::VectorXd v = randomVelocity(m, seed);
     forwardKinematics(m, d, q);
     massMatrixReference(m, d, ref, M);
     EXPECT_LT((M - M.transpose()).cwiseAbs().maxCoeff(), 1e-12);
@@ -222,22 +179,16 @@ TEST_P(CorpusKinematics, ReferenceDynamicsMatchEnergies) {
 }
 
 TEST_P(CorpusKinematics, RecursiveDynamicsAgreeWithTheReferenceAndAllocateNothing) {
-  const std::optional<RobotModel> loaded = corpusModel(GetParam());
-  if (!loaded) GTEST_SKIP() << "no robots corpus beside the project";
-  const RobotModel& m = *loaded;
-  std::mt19937 rng(11);
-  std::normal_distribution<double> n(0.0, 1.0);
+  const RobotModel m = loadTestRobot(GetParam());
+  unsigned seed = 11;
   DynamicsData d(m);
   ReferenceData ref(m);
   Eigen::MatrixXd M(m.nv, m.nv), Mref(m.nv, m.nv), Mp(m.nv, m.nv), Mm(m.nv, m.nv);
   Eigen::VectorXd tau(m.nv), bias(m.nv), gref(m.nv), zero = Eigen::VectorXd::Zero(m.nv);
   for (int trial = 0; trial < 3; ++trial) {
-    const Eigen::VectorXd q = randomConfiguration(m, rng);
-    Eigen::VectorXd v(m.nv), acc(m.nv);
-    for (int i = 0; i < m.nv; ++i) {
-      v(i) = n(rng);
-      acc(i) = n(rng);
-    }
+    const Eigen::VectorXd q = randomConfiguration(m, seed);
+    const Eigen::VectorXd v = randomVelocity(m, seed);
+    const Eigen::VectorXd acc = randomVelocity(m, seed);
     updateTransforms(m, d, q);
     massMatrixReference(m, d.kin, ref, Mref);
     gravityTorqueReference(m, d.kin, ref, gref);
@@ -261,7 +212,7 @@ TEST_P(CorpusKinematics, RecursiveDynamicsAgreeWithTheReferenceAndAllocateNothin
     const double half = 0.5 * v.dot((Mp - Mm) / (2 * h) * v);
     EXPECT_NEAR(power, half, 1e-5 * std::max(1.0, std::abs(half)));
   }
-  const Eigen::VectorXd q = randomConfiguration(m, rng);
+  const Eigen::VectorXd q = randomConfiguration(m, seed);
   Eigen::VectorXd v = Eigen::VectorXd::Ones(m.nv);
   Eigen::VectorXd acc(m.nv);
   test::AllocWindow window;
@@ -273,20 +224,14 @@ TEST_P(CorpusKinematics, RecursiveDynamicsAgreeWithTheReferenceAndAllocateNothin
 }
 
 TEST_P(CorpusKinematics, ForwardDynamicsInvertsInverseDynamics) {
-  const std::optional<RobotModel> loaded = corpusModel(GetParam());
-  if (!loaded) GTEST_SKIP() << "no robots corpus beside the project";
-  const RobotModel& m = *loaded;
-  std::mt19937 rng(13);
-  std::normal_distribution<double> n(0.0, 1.0);
+  const RobotModel m = loadTestRobot(GetParam());
+  unsigned seed = 13;
   DynamicsData d(m);
   Eigen::VectorXd tau(m.nv), back(m.nv);
   for (int trial = 0; trial < 3; ++trial) {
-    const Eigen::VectorXd q = randomConfiguration(m, rng);
-    Eigen::VectorXd v(m.nv), acc(m.nv);
-    for (int i = 0; i < m.nv; ++i) {
-      v(i) = n(rng);
-      acc(i) = n(rng);
-    }
+    const Eigen::VectorXd q = randomConfiguration(m, seed);
+    const Eigen::VectorXd v = randomVelocity(m, seed);
+    const Eigen::VectorXd acc = randomVelocity(m, seed);
     updateTransforms(m, d, q);
     rnea(m, d, v, acc, tau);
     aba(m, d, v, tau, back);
@@ -295,13 +240,9 @@ TEST_P(CorpusKinematics, ForwardDynamicsInvertsInverseDynamics) {
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(
-    Robots, CorpusKinematics,
-    ::testing::Values(std::pair{"panda_description/panda.urdf", false},
-                      std::pair{"ur_description/ur5_robot.urdf", false},
-                      std::pair{"simple_humanoid_description/simple_humanoid.urdf", true},
-                      std::pair{"talos_data/talos_reduced.urdf", true},
-                      std::pair{"solo_description/solo12.urdf", true}));
+INSTANTIATE_TEST_SUITE_P(Robots, CorpusKinematics, ::testing::ValuesIn(allRobots()),
+                         [](const auto& info) { return robotLabel(info.param); });
+GTEST_ALLOW_UNINSTANTIATED_PARAMETERIZED_TEST(CorpusKinematics);
 
 }  // namespace
 }  // namespace sot::dynamics
