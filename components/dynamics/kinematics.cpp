@@ -35,7 +35,10 @@ void pointColumns(const RobotModel& model, const KinematicsData& data, int body,
 }  // namespace
 
 KinematicsData::KinematicsData(const RobotModel& model)
-    : bodyPose(model.bodies.size(), Eigen::Isometry3d::Identity()) {}
+    : bodyPose(model.bodies.size(), Eigen::Isometry3d::Identity()),
+      relative(model.bodies.size(), Eigen::Isometry3d::Identity()),
+      subtreeMass(model.bodies.size(), 0.0),
+      subtreeMoment(model.bodies.size(), Eigen::Vector3d::Zero()) {}
 
 Eigen::Matrix3d crossMatrix(const Eigen::Vector3d& v) {
   Eigen::Matrix3d s;
@@ -53,9 +56,8 @@ Eigen::Matrix3d rotationFromRpy(double roll, double pitch, double yaw) {
 void forwardKinematics(const RobotModel& model, KinematicsData& data, const Eigen::VectorXd& q) {
   for (std::size_t i = 0; i < model.bodies.size(); ++i) {
     const Body& b = model.bodies[i];
-    Eigen::Isometry3d t = b.parent < 0
-                              ? Eigen::Isometry3d::Identity()
-                              : data.bodyPose[static_cast<std::size_t>(b.parent)] * b.placement;
+    Eigen::Isometry3d& t = data.relative[i];
+    t = b.placement;
     if (b.joint >= 0) {
       const Joint& j = model.joints[static_cast<std::size_t>(b.joint)];
       if (j.type == JointType::FreeFlyer) {
@@ -67,7 +69,7 @@ void forwardKinematics(const RobotModel& model, KinematicsData& data, const Eige
         t.linear() = t.linear() * Eigen::AngleAxisd(q(j.q), j.axis).toRotationMatrix();
       }
     }
-    data.bodyPose[i] = t;
+    data.bodyPose[i] = b.parent < 0 ? t : data.bodyPose[static_cast<std::size_t>(b.parent)] * t;
   }
 }
 
@@ -96,15 +98,40 @@ Eigen::Vector3d centerOfMass(const RobotModel& model, const KinematicsData& data
   return model.totalMass > 0 ? Eigen::Vector3d(sum / model.totalMass) : sum;
 }
 
-void comJacobian(const RobotModel& model, const KinematicsData& data,
-                 Eigen::Ref<Eigen::MatrixXd> J) {
+void comJacobian(const RobotModel& model, KinematicsData& data, Eigen::Ref<Eigen::MatrixXd> J) {
   J.setZero();
   if (model.totalMass <= 0) return;
-  for (std::size_t i = 0; i < model.bodies.size(); ++i) {
-    const double share = model.bodies[i].inertia.mass / model.totalMass;
-    if (share == 0) continue;
-    const Eigen::Vector3d c = data.bodyPose[i] * model.bodies[i].inertia.com;
-    pointColumns(model, data, static_cast<int>(i), c, share, false, J);
+  const std::size_t n = model.bodies.size();
+  for (std::size_t i = 0; i < n; ++i) {
+    const Inertia& in = model.bodies[i].inertia;
+    data.subtreeMass[i] = in.mass;
+    data.subtreeMoment[i] = in.mass * (data.bodyPose[i] * in.com);
+  }
+  for (std::size_t i = n; i-- > 0;) {
+    const int p = model.bodies[i].parent;
+    if (p < 0) continue;
+    data.subtreeMass[static_cast<std::size_t>(p)] += data.subtreeMass[i];
+    data.subtreeMoment[static_cast<std::size_t>(p)] += data.subtreeMoment[i];
+  }
+  // A joint moves its subtree's centre of mass as it would move a point there carrying the
+  // subtree's share of the mass.
+  const double scale = 1.0 / model.totalMass;
+  for (std::size_t i = 0; i < n; ++i) {
+    const int ji = model.bodies[i].joint;
+    if (ji < 0) continue;
+    const Joint& j = model.joints[static_cast<std::size_t>(ji)];
+    const Eigen::Isometry3d& t = data.bodyPose[i];
+    const double share = scale * data.subtreeMass[i];
+    const Eigen::Vector3d lever =
+        scale * (data.subtreeMoment[i] - data.subtreeMass[i] * t.translation());
+    if (j.type == JointType::FreeFlyer) {
+      J.block<3, 3>(0, j.q) = share * t.linear();
+      J.block<3, 3>(0, j.q + 3) = -crossMatrix(lever) * t.linear();
+    } else if (j.type == JointType::Prismatic) {
+      J.col(j.q) = share * (t.linear() * j.axis);
+    } else {
+      J.col(j.q) = (t.linear() * j.axis).cross(lever);
+    }
   }
 }
 

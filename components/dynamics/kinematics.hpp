@@ -15,7 +15,10 @@ namespace sot::dynamics {
 
 struct KinematicsData {
   explicit KinematicsData(const RobotModel& model);
-  std::vector<Eigen::Isometry3d> bodyPose;  ///< world pose of each body's joint frame
+  std::vector<Eigen::Isometry3d> bodyPose;     ///< world pose of each body's joint frame
+  std::vector<Eigen::Isometry3d> relative;     ///< the same in the parent body (world for the root)
+  std::vector<double> subtreeMass;             ///< comJacobian's: mass of each body's subtree
+  std::vector<Eigen::Vector3d> subtreeMoment;  ///< and its first moment, world axes
 };
 
 /// The matrix of v x . (skew-symmetric).
@@ -38,8 +41,7 @@ void frameJacobian(const RobotModel& model, const KinematicsData& data, const Fr
 
 /// Centre of mass in the world, and its 3 x nv Jacobian (into `J`, 3 x nv).
 Eigen::Vector3d centerOfMass(const RobotModel& model, const KinematicsData& data);
-void comJacobian(const RobotModel& model, const KinematicsData& data,
-                 Eigen::Ref<Eigen::MatrixXd> J);
+void comJacobian(const RobotModel& model, KinematicsData& data, Eigen::Ref<Eigen::MatrixXd> J);
 
 /// One body's Jacobian at its centre of mass, rows [linear; angular] in world axes (6 x nv).
 void bodyComJacobian(const RobotModel& model, const KinematicsData& data, int body,

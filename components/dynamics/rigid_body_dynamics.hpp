@@ -4,6 +4,7 @@
 #include <vector>
 
 #include "kinematics.hpp"
+#include "spatial.hpp"
 
 // Featherstone's recursive algorithms on spatial vectors ([angular; linear], each body in its
 // own frame): inverse dynamics (RNEA) and the joint-space inertia matrix (CRBA). Velocities and
@@ -12,23 +13,23 @@
 
 namespace sot::dynamics {
 
-using Vector6d = Eigen::Matrix<double, 6, 1>;
-using Matrix6d = Eigen::Matrix<double, 6, 6>;
+using Vector6d = spatial::Vector6d;
+using Matrix6d = spatial::Matrix6d;
 
 struct DynamicsData {
   explicit DynamicsData(const RobotModel& model);
-  KinematicsData kin;
-  std::vector<Matrix6d> X;            ///< motion transform, parent frame -> body frame
-  std::vector<Matrix6d> S;            ///< motion subspace (first `dofs` columns used)
-  std::vector<Matrix6d> inertia;      ///< spatial inertia of each body, in its frame
-  std::vector<Matrix6d> composite;    ///< CRBA's composite inertias
-  std::vector<Vector6d> v, a, f;      ///< RNEA's body velocities, accelerations, forces
-  std::vector<Matrix6d> articulated;  ///< ABA's articulated-body inertias
-  std::vector<Matrix6d> U, Dinv;      ///< ABA's I^A S and (S^T I^A S)^-1 (leading blocks used)
-  std::vector<Vector6d> bias, c, u;   ///< ABA's bias forces, velocity-product accelerations, u
+  KinematicsData kin;                            ///< poses; `relative` is each body's transform X
+  std::vector<Vector6d> S;                       ///< motion subspace of one-degree joints
+  std::vector<spatial::RigidInertia> inertia;    ///< each body's, in its frame
+  std::vector<spatial::RigidInertia> composite;  ///< its subtree's (CRBA, centroidal matrix)
+  std::vector<Vector6d> v, a, f;                 ///< body velocities, accelerations, forces
+  std::vector<Matrix6d> X;                       ///< ABA's motion transforms as matrices
+  std::vector<Matrix6d> articulated;             ///< ABA's articulated-body inertias
+  std::vector<Matrix6d> U, Dinv;     ///< ABA's I^A S and (S^T I^A S)^-1 (leading blocks)
+  std::vector<Vector6d> bias, c, u;  ///< ABA's bias forces, velocity-product terms, u
 };
 
-/// Body transforms and motion subspaces for configuration q (runs forwardKinematics).
+/// Body poses and transforms for configuration q (runs forwardKinematics).
 void updateTransforms(const RobotModel& model, DynamicsData& data, const Eigen::VectorXd& q);
 
 /// tau = M(q) a + b(q, v), gravity (0, 0, -g) included; after updateTransforms.
