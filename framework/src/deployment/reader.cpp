@@ -72,11 +72,14 @@ class Reader {
     const json& j = top->doc.value;
     out_.name = valueOr(j, "name", std::string());
     out_.period = valueOr(j, "period", 0.001);
-    if (out_.period > 0 && out_.period < kMinPeriod) {
-      diags_.add(*top, "/period",
-                 "must be at least 1e-05 s (a 100 kHz loop), got " + json(out_.period).dump());
-    }
+    checkMinPeriod(*top, out_.period);
     if (j.contains("robot")) readRobot(*top, j["robot"]);
+    // Without a period of its own, the deployment runs at its robot's, when the robot has a
+    // valid one (a bad one is already reported in the robot file).
+    if (auto it = vars_.find("robot.period"); it != vars_.end() && !j.contains("period")) {
+      const double robotPeriod = it->second.get<double>();
+      if (robotPeriod >= kMinPeriod && robotPeriod <= 1) out_.period = robotPeriod;
+    }
     readFragment(*top, "");
     expandInstances();
     return std::move(out_);
@@ -183,6 +186,14 @@ class Reader {
     if (path.is_string()) include(top, "/robot", path.get<std::string>(), FileKind::Robot);
   }
 
+  /// The schema bounds a period to (0, 1]; below kMinPeriod it is refused here.
+  void checkMinPeriod(const SourceFile& file, double period) {
+    if (period > 0 && period < kMinPeriod) {
+      diags_.add(file, "/period",
+                 "must be at least 1e-05 s (a 100 kHz loop), got " + json(period).dump());
+    }
+  }
+
   void robotVariables(const SourceFile& file) {
     const json& j = file.doc.value;
     vars_["robot.name"] = valueOr(j, "name", std::string());
@@ -190,6 +201,12 @@ class Reader {
     vars_["robot.floating_base"] = valueOr(j, "floating_base", false);
     vars_["robot.op_points"] = valueOr(j, "op_points", json::object());
     vars_["robot.posture"] = valueOr(j, "posture", json::array());
+    vars_["robot.velocity_limits"] = valueOr(j, "velocity_limits", json::object());
+    // Defined only when the robot file gives a period; a bad one is reported, not hidden.
+    if (auto p = j.find("period"); p != j.end() && p->is_number()) {
+      checkMinPeriod(file, p->get<double>());
+      vars_["robot.period"] = p->get<double>();
+    }
     if (j.contains("model") && j["model"].is_string()) {
       const std::string model = resolvePath(j["model"].get<std::string>(), file.dir, root_);
       if (model.empty()) {
