@@ -21,6 +21,55 @@ using simbody_detail::Vec3;
 
 constexpr double kGravity = 9.81;
 
+/// u = T v, between Simbody's mobility speeds u and the contract's v: a permutation of the joint
+/// speeds and, with a free flyer, the base's rotation R (Free's u is [angular; linear] in
+/// Ground, v's base part (linear, angular) in the base frame). T is orthogonal (T^-1 = T^T), and
+/// applying it entry by entry costs O(nv) per vector, so that the conversions do not weigh on
+/// the Simbody timings.
+struct VelocityMap {
+  std::vector<int> uOf;  ///< each joint speed's index in u (-1 for the base's six)
+  int baseU = -1;        ///< Free's first u, or -1 with a fixed base
+  Eigen::Matrix3d R = Eigen::Matrix3d::Identity();
+
+  Eigen::VectorXd toU(const Eigen::VectorXd& v) const {
+    Eigen::VectorXd u(v.size());
+    for (std::size_t k = 0; k < uOf.size(); ++k) {
+      if (uOf[k] >= 0) u(uOf[k]) = v(static_cast<Eigen::Index>(k));
+    }
+    if (baseU >= 0) {
+      u.segment<3>(baseU) = R * v.segment<3>(3);
+      u.segment<3>(baseU + 3) = R * v.head<3>();
+    }
+    return u;
+  }
+
+  /// T^T x, for x in u's order.
+  Eigen::VectorXd toV(const Eigen::VectorXd& x) const {
+    Eigen::VectorXd v(x.size());
+    for (std::size_t k = 0; k < uOf.size(); ++k) {
+      if (uOf[k] >= 0) v(static_cast<Eigen::Index>(k)) = x(uOf[k]);
+    }
+    if (baseU >= 0) {
+      v.head<3>() = R.transpose() * x.segment<3>(baseU + 3);
+      v.segment<3>(3) = R.transpose() * x.segment<3>(baseU);
+    }
+    return v;
+  }
+
+  /// Y T, for Y's columns in u's order.
+  Eigen::MatrixXd columnsToV(const Eigen::MatrixXd& y) const {
+    Eigen::MatrixXd out(y.rows(), y.cols());
+    for (std::size_t k = 0; k < uOf.size(); ++k) {
+      if (uOf[k] >= 0) out.col(static_cast<Eigen::Index>(k)) = y.col(uOf[k]);
+    }
+    if (baseU >= 0) {
+      out.leftCols<3>() = y.middleCols<3>(baseU + 3) * R;
+      out.middleCols<3>(3) = y.middleCols<3>(baseU) * R;
+    }
+    return out;
+  }
+};
+
 class SimbodyEngine final : public Engine {
  public:
   SimbodyEngine(std::shared_ptr<const RobotModel> model, const std::string& urdfPath)
@@ -48,19 +97,19 @@ class SimbodyEngine final : public Engine {
       throw Error(ErrorCode::InvalidArgument,
                   urdfPath + ": the Simbody system does not match the model");
     }
-    // The constant part of T (u = T v): each joint's speed is its v entry.
-    T_ = Eigen::MatrixXd::Zero(model_->nv, model_->nv);
+    map_.uOf.assign(static_cast<std::size_t>(model_->nv), -1);
     for (const Joint& j : model_->joints) {
       if (j.type == JointType::FreeFlyer) {
         base_ = builder.links.at(model_->bodies.front().name);
-        baseU_ = static_cast<int>(matter_.getMobilizedBody(base_).getFirstUIndex(state_));
+        map_.baseU = static_cast<int>(matter_.getMobilizedBody(base_).getFirstUIndex(state_));
         continue;
       }
       const auto found = builder.joints.find(j.name);
       if (found == builder.joints.end()) mismatch(urdfPath, j.name);
       const MobilizedBodyIndex b = found->second;
       jointBodies_.emplace_back(b, j.q);
-      T_(static_cast<int>(matter_.getMobilizedBody(b).getFirstUIndex(state_)), j.q) = 1.0;
+      map_.uOf[static_cast<std::size_t>(j.q)] =
+          static_cast<int>(matter_.getMobilizedBody(b).getFirstUIndex(state_));
     }
     setPosition(Eigen::VectorXd::Zero(model_->nv));
   }
@@ -74,7 +123,7 @@ class SimbodyEngine final : public Engine {
     for (const auto& [body, index] : jointBodies_) {
       matter_.getMobilizedBody(body).setOneQ(state_, 0, q(index));
     }
-    if (baseU_ >= 0) {
+    if (map_.baseU >= 0) {
       // R = Rz(yaw) Ry(pitch) Rx(roll): a body-fixed z-y'-x'' sequence.
       Rotation r;
       r.setRotationFromThreeAnglesThreeAxes(SimTK::BodyRotationSequence, q(5), SimTK::ZAxis, q(4),
@@ -83,12 +132,8 @@ class SimbodyEngine final : public Engine {
                                                          Transform(r, Vec3(q(0), q(1), q(2))));
     }
     system_.realize(state_, SimTK::Stage::Position);
-    if (baseU_ >= 0) {
-      // Free's u = [angular; linear] velocity in Ground; v has them in the base frame, linear
-      // first: u_angular = R v_angular, u_linear = R v_linear.
-      baseR_ = toEigen(matter_.getMobilizedBody(base_).getBodyRotation(state_));
-      T_.block<3, 3>(baseU_, 3) = baseR_;
-      T_.block<3, 3>(baseU_ + 3, 0) = baseR_;
+    if (map_.baseU >= 0) {
+      map_.R = toEigen(matter_.getMobilizedBody(base_).getBodyRotation(state_));
     }
   }
 
@@ -108,7 +153,7 @@ class SimbodyEngine final : public Engine {
     const Eigen::MatrixXd sim = toEigen(js);  // rows [angular; linear], Ground axes
     Eigen::MatrixXd swapped(6, sim.cols());
     swapped << sim.bottomRows<3>(), sim.topRows<3>();
-    J = swapped * T_;
+    J = map_.columnsToV(swapped);
     if (reference == JacobianFrame::WorldAligned) return;
     const Eigen::Matrix3d rt =
         toEigen(matter_.getMobilizedBody(b).getBodyRotation(state_)).transpose();
@@ -141,13 +186,14 @@ class SimbodyEngine final : public Engine {
     for (std::size_t i = 0; i < masses.size(); ++i) {
       sum += masses[i] * all.middleRows<3>(3 * static_cast<Eigen::Index>(i));
     }
-    J = sum * T_ / total;
+    J = map_.columnsToV(sum) / total;
   }
 
   void massMatrix(Eigen::Ref<Eigen::MatrixXd> M) override {
     SimTK::Matrix m;
     matter_.calcM(state_, m);
-    M = T_.transpose() * toEigen(m) * T_;
+    const Eigen::MatrixXd mt = map_.columnsToV(toEigen(m));  // M_sim T
+    M = map_.columnsToV(mt.transpose()).transpose();         // T^T M_sim T
   }
 
   // u = T(q) v, so u' = T a + T' v. Only the base block of T varies, with R' = R [w]x (w the
@@ -159,14 +205,14 @@ class SimbodyEngine final : public Engine {
                        Eigen::Ref<Eigen::VectorXd> tau) override {
     checkSize(a, "a");
     setVelocity(v);
-    const SimTK::Vector udot = toSim(Eigen::VectorXd(T_ * a + velocityTerm(v)));
+    const SimTK::Vector udot = toSim(Eigen::VectorXd(map_.toU(a) + velocityTerm(v)));
     // Gravity, the only force element with body forces, as Simbody applies it.
     system_.realize(state_, SimTK::Stage::Dynamics);
     const SimTK::Vector_<SimTK::SpatialVec>& gravity =
         system_.getRigidBodyForces(state_, SimTK::Stage::Dynamics);
     SimTK::Vector residual;
     matter_.calcResidualForceIgnoringConstraints(state_, SimTK::Vector(), gravity, udot, residual);
-    tau = T_.transpose() * toEigen(residual);
+    tau = map_.toV(toEigen(residual));
   }
 
   // The inverse of the above: tau_sim = T^-T tau = T tau (T is orthogonal: rotations and a
@@ -175,11 +221,11 @@ class SimbodyEngine final : public Engine {
                        Eigen::Ref<Eigen::VectorXd> a) override {
     checkSize(tau, "tau");
     setVelocity(v);
-    applied_.setAllMobilityForces(state_, toSim(Eigen::VectorXd(T_ * tau)));
+    applied_.setAllMobilityForces(state_, toSim(map_.toU(tau)));
     system_.realize(state_, SimTK::Stage::Acceleration);
     const Eigen::VectorXd udot = toEigen(state_.getUDot());
     applied_.clearAllMobilityForces(state_);
-    a = T_.transpose() * (udot - velocityTerm(v));
+    a = map_.toV(udot - velocityTerm(v));
   }
 
   Vector6d centroidalMomentum(const Eigen::VectorXd& v) override {
@@ -190,7 +236,7 @@ class SimbodyEngine final : public Engine {
   // Column k is the momentum of the k-th unit velocity: the momentum is linear in v.
   void centroidalMatrix(Eigen::Ref<Eigen::MatrixXd> A) override {
     for (int k = 0; k < model_->nv; ++k) {
-      setSpeeds(T_.col(k));
+      setSpeeds(map_.toU(Eigen::VectorXd::Unit(model_->nv, k)));
       A.col(k) = momentum();
     }
   }
@@ -224,15 +270,15 @@ class SimbodyEngine final : public Engine {
 
   void setVelocity(const Eigen::VectorXd& v) {
     checkSize(v, "v");
-    setSpeeds(T_ * v);
+    setSpeeds(map_.toU(v));
   }
 
   /// T' v (see inverseDynamics).
   Eigen::VectorXd velocityTerm(const Eigen::VectorXd& v) const {
     Eigen::VectorXd out = Eigen::VectorXd::Zero(model_->nv);
-    if (baseU_ >= 0) {
+    if (map_.baseU >= 0) {
       const Eigen::Vector3d w = v.segment<3>(3);
-      out.segment<3>(baseU_ + 3) = baseR_ * w.cross(v.head<3>());
+      out.segment<3>(map_.baseU + 3) = map_.R * w.cross(v.head<3>());
     }
     return out;
   }
@@ -255,9 +301,7 @@ class SimbodyEngine final : public Engine {
   std::map<std::pair<Frame::Kind, std::string>, MobilizedBodyIndex> frames_;
   std::vector<std::pair<MobilizedBodyIndex, int>> jointBodies_;  ///< body, its index in q and v
   MobilizedBodyIndex base_;
-  int baseU_ = -1;  ///< Free's first u, or -1 with a fixed base
-  Eigen::Matrix3d baseR_ = Eigen::Matrix3d::Identity();
-  Eigen::MatrixXd T_;  ///< u = T v
+  VelocityMap map_;
 };
 
 }  // namespace
