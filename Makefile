@@ -9,7 +9,7 @@ CTEST_ARGS ?=
 # Debian 12 packages the build and the tests need.
 PACKAGES := cmake g++ ninja-build make libeigen3-dev libboost-dev libboost-system-dev \
   nlohmann-json3-dev libwebsocketpp-dev liburdfdom-dev liburdfdom-headers-dev libsimbody-dev \
-  libgtest-dev libgmock-dev libbenchmark-dev graphviz clang-format clang-tidy
+  libgtest-dev libgmock-dev libbenchmark-dev liborocos-kdl-dev graphviz clang-format clang-tidy
 
 SUDO := $(shell [ "$$(id -u)" = 0 ] || echo sudo)
 GENERATOR := $(shell command -v ninja >/dev/null 2>&1 && echo "-G Ninja")

@@ -12,3 +12,22 @@ target_link_libraries(sot-bench-runtime PRIVATE sot_framework sot_tutorial_stati
                                                 benchmark::benchmark sot_warnings)
 add_test(NAME bench_runtime_smoke COMMAND sot-bench-runtime --benchmark_min_time=0.01)
 set_tests_properties(bench_runtime_smoke PROPERTIES TIMEOUT 60)
+
+# The native dynamics engine against KDL and the Simbody twin, per part of the control-side
+# update, on TALOS from the robots corpus (skipped when absent) and the shipped adult humanoid
+# (README.md). KDL is used by this benchmark only; Debian's orocos_kdl config defines no imported
+# target, only variables (the library is orocos-kdl). Simbody refuses TALOS's non-physical
+# inertias: the bench uses the tests' physical copy of that URDF.
+find_package(orocos_kdl CONFIG REQUIRED)
+add_executable(sot-bench-dynamics bench_dynamics.cpp kdl_tree.cpp
+                                  ../components/dynamics/simbody_physical_copy.cpp)
+target_include_directories(sot-bench-dynamics SYSTEM PRIVATE ${orocos_kdl_INCLUDE_DIRS})
+target_include_directories(sot-bench-dynamics PRIVATE ${PROJECT_SOURCE_DIR}/tests/components/dynamics)
+target_link_libraries(sot-bench-dynamics PRIVATE sot_dynamics_model sot_dynamics_simbody
+                                                 ${orocos_kdl_LIBRARIES} benchmark::benchmark
+                                                 sot_warnings)
+target_compile_definitions(sot-bench-dynamics PRIVATE
+                           SOT_ROBOTS_CORPUS="${PROJECT_SOURCE_DIR}/../shared/robots-corpus"
+                           SOT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_test(NAME bench_dynamics_smoke COMMAND sot-bench-dynamics --benchmark_min_time=0.01)
+set_tests_properties(bench_dynamics_smoke PROPERTIES TIMEOUT 120)
