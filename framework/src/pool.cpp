@@ -28,6 +28,7 @@ Entity& Pool::add(std::unique_ptr<Entity> entity) {
                 "an entity named '" + entity->name() + "' already exists");
   }
   Entity* raw = entity.get();
+  raw->pool_ = this;
   byName_.emplace(raw->name(), std::move(entity));
   order_.push_back(raw);
   ++generation_;

@@ -1,5 +1,5 @@
 # Deployment descriptors: reading, validation, building, export and merge.
-sot_add_test(deployment_test SOURCES loader_test.cpp export_test.cpp template_test.cpp live_test.cpp
+sot_add_test(deployment_test SOURCES loader_test.cpp export_test.cpp template_test.cpp live_test.cpp resolve_test.cpp
              LINK sot_tutorial_static sot_tutorial_model)
 target_compile_definitions(deployment_test PRIVATE SOT_TEST_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 

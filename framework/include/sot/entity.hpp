@@ -11,6 +11,8 @@
 
 namespace sot {
 
+class Pool;
+
 /// What an entity's tick hook is told.
 struct TickContext {
   Time time;      ///< the tick being computed
@@ -79,6 +81,14 @@ class Entity {
   std::string help() const;
   std::string displaySignals() const;
 
+  /// The pool holding this entity (null outside one), for entities that refer to others by
+  /// name: a task to its features, the solver to its tasks.
+  Pool* pool() const { return pool_; }
+  /// Called once every entity of a deployment exists and is configured, before any plug:
+  /// entities that name others in their parameters connect to them here. Throw sot::Error
+  /// naming what is missing.
+  virtual void resolve() {}
+
   /// True for entities that act once per tick (devices, integrators, tracers).
   bool isPeriodic() const { return periodic_; }
   /// Called once per tick, after the scheduled signals of that tick are up to date. Must not
@@ -106,10 +116,12 @@ class Entity {
  private:
   friend class SignalBase;
   friend class Factory;
+  friend class Pool;
   void addSignal(SignalBase& s);
   void removeSignal(SignalBase& s);
 
   std::string name_;
+  Pool* pool_ = nullptr;
   std::string type_;
   std::string doc_;
   bool periodic_ = false;

@@ -118,6 +118,11 @@ class SignalBase {
   void restoreCallback();
   bool hasFunction() const { return hasFunction_; }
 
+  /// An input its own entity plugs, from its parameters (a task's inputs from the features it
+  /// names): graph listings show its plug, descriptor exports leave it to the parameters.
+  bool managed() const { return managed_; }
+  void setManaged(bool managed) { managed_ = managed; }
+
  protected:
   SignalBase(Entity* entity, std::string name, Direction direction, ValueType type, Shape shape);
 
@@ -133,6 +138,7 @@ class SignalBase {
   virtual void compute(Time t) = 0;
 
   bool hasConstant_ = false;
+  bool managed_ = false;
 
  private:
   struct Dependency {

@@ -38,6 +38,7 @@ std::unique_ptr<Graph> Builder::build(const Descriptor& d) {
   failed_ = d.broken;
   loadPlugins(d);
   createEntities(d, *g);
+  resolveEntities(d, *g);
   for (const auto& p : d.plugs) plug(p, *g);
   for (const auto& s : d.sets) set(s, *g);
   for (const auto& s : d.evaluate) evaluate(s, *g);
@@ -101,6 +102,19 @@ void Builder::createEntities(const Descriptor& d, Graph& g) {
       failed_.erase(e.name);
     } catch (const std::exception& err) {
       diags_.add(e.at, "", "entity \"" + e.name + "\" (" + e.type + "): " + err.what());
+    }
+  }
+}
+
+void Builder::resolveEntities(const Descriptor& d, Graph& g) {
+  for (const auto& e : d.entities) {
+    Entity* entity = failed_.count(e.name) != 0 ? nullptr : g.pool.find(e.name);
+    if (entity == nullptr) continue;
+    try {
+      entity->resolve();
+    } catch (const std::exception& err) {
+      failed_.insert(e.name);
+      diags_.add(e.at, "/params", "entity \"" + e.name + "\" (" + e.type + "): " + err.what());
     }
   }
 }

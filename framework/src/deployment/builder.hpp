@@ -18,6 +18,8 @@ class Builder {
  private:
   void loadPlugins(const Descriptor& d);
   void createEntities(const Descriptor& d, Graph& g);
+  /// Lets each entity connect to those its parameters name (Entity::resolve).
+  void resolveEntities(const Descriptor& d, Graph& g);
   bool readParams(const EntityDecl& e, const FactoryEntry& type, Params& out);
   void plug(const PlugDecl& p, Graph& g);
   void set(const SetDecl& s, Graph& g);

@@ -90,7 +90,9 @@ GraphCapture captureGraph(const Graph& graph) {
     }
     c.entities.push_back(std::move(state));
   }
-  for (const auto& edge : graphEdges(graph.pool)) c.plugs.emplace_back(edge.from, edge.to);
+  for (const auto& edge : graphEdges(graph.pool)) {
+    if (!graph.pool.signal(edge.to).managed()) c.plugs.emplace_back(edge.from, edge.to);
+  }
   c.evaluate = graph.scheduler.extraSignals();
   return c;
 }
