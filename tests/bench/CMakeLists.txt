@@ -20,7 +20,8 @@ set_tests_properties(bench_runtime_smoke PROPERTIES TIMEOUT 60)
 # inertias: the bench uses the tests' physical copy of that URDF.
 find_package(orocos_kdl CONFIG REQUIRED)
 add_executable(sot-bench-dynamics bench_dynamics.cpp kdl_tree.cpp
-                                  ../components/dynamics/simbody_physical_copy.cpp)
+                                  ../components/dynamics/simbody_physical_copy.cpp
+                                  ../components/dynamics/test_models.cpp)
 target_include_directories(sot-bench-dynamics SYSTEM PRIVATE ${orocos_kdl_INCLUDE_DIRS})
 target_include_directories(sot-bench-dynamics PRIVATE ${PROJECT_SOURCE_DIR}/tests/components/dynamics)
 target_link_libraries(sot-bench-dynamics PRIVATE sot_dynamics_model sot_dynamics_simbody
@@ -28,6 +29,7 @@ target_link_libraries(sot-bench-dynamics PRIVATE sot_dynamics_model sot_dynamics
                                                  sot_warnings)
 target_compile_definitions(sot-bench-dynamics PRIVATE
                            SOT_ROBOTS_CORPUS="${PROJECT_SOURCE_DIR}/../shared/robots-corpus"
+                           SOT_ROBOTS_DIR="${PROJECT_SOURCE_DIR}/robots"
                            SOT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_test(NAME bench_dynamics_smoke COMMAND sot-bench-dynamics --benchmark_min_time=0.01)
 set_tests_properties(bench_dynamics_smoke PROPERTIES TIMEOUT 120)

@@ -35,7 +35,6 @@
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <optional>
-#include <random>
 #include <string>
 #include <vector>
 
@@ -49,6 +48,7 @@
 
 #include <simbody_engine.hpp>
 #include <simbody_physical_copy.hpp>
+#include <test_models.hpp>
 
 using sot::bench::CollectingReporter;
 
@@ -144,20 +144,6 @@ const dyn::Frame* pickOpPoint(const dyn::RobotModel& m, int which, const std::st
   return best;
 }
 
-/// Joint angles inside the limits and within +-1.5 rad; a base within 1.5 m of the origin along
-/// each axis, its roll, pitch and yaw within +-0.9 rad (away from the Euler angles' singularity).
-Eigen::VectorXd randomConfiguration(const dyn::RobotModel& m, std::mt19937& rng) {
-  std::uniform_real_distribution<double> u(0.0, 1.0);
-  Eigen::VectorXd q(m.nq);
-  for (int i = 0; i < m.nq; ++i) {
-    const double lo = std::max(m.lowerJl(i), -1.5);
-    const double hi = std::min(m.upperJl(i), 1.5);
-    q(i) = lo + (hi - lo) * u(rng);
-  }
-  if (m.floatingBase) q.segment<3>(3) *= 0.6;
-  return q;
-}
-
 std::optional<Robot> loadRobot(const std::string& label, const std::filesystem::path& urdf,
                                const dyn::ModelOptions& options) {
   if (!std::filesystem::exists(urdf)) {
@@ -182,13 +168,10 @@ std::optional<Robot> loadRobot(const std::string& label, const std::filesystem::
       return std::nullopt;
     }
   }
-  std::mt19937 rng(20240601);
-  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  unsigned seed = 20240601;
   for (int i = 0; i < kConfigs; ++i) {
-    r.q.push_back(randomConfiguration(*r.model, rng));
-    Eigen::VectorXd v(r.model->nv);
-    for (int k = 0; k < r.model->nv; ++k) v(k) = u(rng);
-    r.v.push_back(v);
+    r.q.push_back(dyn::robots::randomConfiguration(*r.model, seed));
+    r.v.push_back(dyn::robots::randomVelocity(*r.model, seed));
   }
   std::printf("%s: %s, nv %d, %zu bodies, op-points", label.c_str(), r.urdf.c_str(), r.model->nv,
               r.model->bodies.size());
