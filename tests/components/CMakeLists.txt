@@ -1,2 +1,3 @@
 add_subdirectory(tutorial)
 add_subdirectory(dynamics)
+add_subdirectory(features)
