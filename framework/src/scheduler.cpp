@@ -84,6 +84,7 @@ void Scheduler::clearFault() {
 
 void Scheduler::setFault(const SignalBase* signal, const Entity* entity,
                          const char* what) noexcept {
+  faulted_ = true;
   if (signal != nullptr) {
     const char* owner = signal->entity() ? signal->entity()->name().c_str() : "";
     std::snprintf(fault_.data(), fault_.size(), "signal %s.%s: %s", owner, signal->name().c_str(),

@@ -1,3 +1,5 @@
 add_subdirectory(tutorial)
 add_subdirectory(dynamics)
 add_subdirectory(features)
+add_subdirectory(tasks)
+add_subdirectory(device)

@@ -128,6 +128,12 @@ TEST(Scheduler, ComponentErrorLatchesAFaultNamingTheSignal) {
   sched.compile();
   EXPECT_FALSE(sched.tick(0, 0.001));
   EXPECT_STREQ(sched.fault(), "signal K.force: gain has size 3 but state has size 4");
+  // Latched: a repaired graph still computes nothing until the fault is cleared.
+  pool.signal("K.gain").setValue(Value(Vector::Zero(4)));
+  EXPECT_FALSE(sched.tick(1, 0.001));
+  EXPECT_TRUE(sched.faulted());
+  sched.clearFault();
+  EXPECT_TRUE(sched.tick(1, 0.001)) << sched.fault();
 }
 
 TEST(Scheduler, LazyAndScheduledEvaluationAgree) {

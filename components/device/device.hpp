@@ -1,0 +1,67 @@
+#pragma once
+
+#include <string>
+
+#include <sot/entity.hpp>
+
+#include "device_config.hpp"
+
+namespace sot::device {
+
+/// sot-core's Device, the kinematic robot (contract section 7): at every tick its hook
+/// integrates `control` (joint velocities, or accelerations in acceleration mode) over one
+/// period into the stored outputs `state` (q) and `velocity` (v), the free flyer on SE(3).
+/// When plugged (or set), lowerJl/upperJl bound the joint positions and upperVl the joint
+/// velocities; the free flyer's entries are never bounded. A control that is not finite, or of
+/// the wrong size, stops the tick before anything changes: the scheduler latches the fault and
+/// the device integrates again only once it is cleared.
+class Device : public Entity {
+ public:
+  static constexpr const char* kDoc =
+      "Kinematic robot: integrates the control (velocity or acceleration) into state and "
+      "velocity at every tick, the free flyer on SE(3), within the joint limits when plugged";
+
+  explicit Device(const std::string& name);
+  static ParamSchema paramSchema() { return deviceParamSchema(); }
+
+  /// The configuration with the current state, velocity and control type: reloading an export
+  /// resumes where the robot is.
+  Params currentParams() const override;
+
+  void tick(const TickContext& ctx) override;
+  /// Upstream's increment: one integration step of dt at the state's next time stamp, for
+  /// scripts and tests that run without the loop.
+  void increment(double dt);
+
+  void setState(const Vector& q);
+  void setVelocity(const Vector& v);
+  /// Floating base only: the base pose from a homogeneous matrix.
+  void setRoot(const Homogeneous& pose);
+  void setControlType(const std::string& type);
+  const DeviceConfig& config() const { return config_; }
+
+ protected:
+  void configure(const Params& params) override;
+
+ private:
+  /// One step; throws sot::Error (the fault) before changing anything.
+  void integrate(double dt, Time t);
+  void checkInputs(const Vector& u, const Vector& lower, const Vector& upper,
+                   const Vector& vmax) const;
+  void checkSize(const Vector& v, const char* what, bool allowEmpty) const;
+  void saturateVelocity(const Vector& vmax);
+  void integrateJoints(double dt, const Vector& lower, const Vector& upper);
+
+  DeviceConfig config_;
+  Vector q_;  ///< work buffers, sized by configure()
+  Vector v_;
+
+  Input<Vector> control_{this, "control"};
+  Input<Vector> lowerJl_{this, "lowerJl", Vector()};
+  Input<Vector> upperJl_{this, "upperJl", Vector()};
+  Input<Vector> upperVl_{this, "upperVl", Vector()};
+  Output<Vector> state_{this, "state"};
+  Output<Vector> velocity_{this, "velocity"};
+};
+
+}  // namespace sot::device
