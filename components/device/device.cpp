@@ -53,6 +53,8 @@ void Device::configure(const Params& params) {
   v_ = config_.velocity;
   state_.write(config_.state, kNever);
   velocity_.write(config_.velocity, kNever);
+  // Until a controller is plugged, the robot is told to stand still.
+  control_.setValue(Value(Vector(Vector::Zero(config_.state.size()))));
 }
 
 Params Device::currentParams() const {

@@ -502,12 +502,23 @@ def robot_json(name, doc, model, floating, period, op_points, posture, velocity_
     for i, (k, v) in enumerate(items):
         lines.append("    %s: %s%s" % (inline(k), repr(v), "," if i + 1 < len(items) else ""))
     lines.append("  },")
-    lines.append('  "plugins": ["dynamics"],')
+    # The robot as the Stack of Tasks has it: the device holds the state, the dynamic model
+    # reads it; the device saturates to the URDF's limits.
+    lines.append('  "plugins": ["dynamics", "device"],')
     lines.append('  "entities": [')
+    lines.append('    {"name": "device", "type": "Device",')
+    lines.append('     "params": {"state": "${robot.posture}", "floating_base": "${robot.floating_base}"}},')
     lines.append('    {"name": "dynamic", "type": "Dynamic",')
     lines.append('     "params": {"urdf": "${robot.model}", "floating_base": "${robot.floating_base}",')
     lines.append('                "op_points": "${robot.op_points}"}}')
-    lines.append("  ]")
+    lines.append("  ],")
+    lines.append('  "plugs": [')
+    plugs = [("device.state", "dynamic.position"), ("device.velocity", "dynamic.velocity")]
+    plugs += [("dynamic." + s, "device." + s) for s in ("lowerJl", "upperJl", "upperVl")]
+    for i, (a, b) in enumerate(plugs):
+        lines.append('    {"from": %s, "to": %s}%s' % (inline(a), inline(b), "," if i + 1 < len(plugs) else ""))
+    lines.append("  ],")
+    lines.append('  "set": {"dynamic.acceleration": [%s]}' % ", ".join(["0.0"] * len(posture)))
     lines.append("}")
     text = "\n".join(lines) + "\n"
     json.loads(text)  # well formed

@@ -1,5 +1,6 @@
 sot_add_test(dynamics_model_test SOURCES robot_model_test.cpp kinematics_test.cpp test_models.cpp engine_test.cpp dynamic_entity_test.cpp
-             malformed_urdf_test.cpp shipped_robots_test.cpp ../../rt/alloc_counter.cpp LINK sot_dynamics_static sot_dynamics_model)
+             malformed_urdf_test.cpp shipped_robots_test.cpp ../../rt/alloc_counter.cpp LINK sot_dynamics_static sot_dynamics_model
+             sot_device_static)
 target_compile_definitions(dynamics_model_test PRIVATE
                            SOT_ROBOTS_CORPUS="${PROJECT_SOURCE_DIR}/../shared/robots-corpus"
                            SOT_ROBOTS_DIR="${PROJECT_SOURCE_DIR}/robots"

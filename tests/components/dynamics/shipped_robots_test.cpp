@@ -27,6 +27,7 @@
 #include <vector>
 
 SOT_PLUGIN_DECLARE(dynamics);
+SOT_PLUGIN_DECLARE(device);
 
 namespace sot::dynamics {
 namespace {
@@ -181,8 +182,10 @@ TEST_P(ShippedRobot, OpPointsPostureVelocityLimitsAndPeriodFitTheModel) {
     EXPECT_LE(limit.get<double>(), joint->velocity) << name;
   }
   EXPECT_EQ(j.at("period").get<double>(), r.period);
-  EXPECT_EQ(j.at("plugins"), json::array({"dynamics"}));
-  const json& dyn = j.at("entities").at(0);
+  EXPECT_EQ(j.at("plugins"), json::array({"dynamics", "device"}));
+  // The device that holds the state, then the model that reads it.
+  EXPECT_EQ(j.at("entities").at(0).at("type"), "Device");
+  const json& dyn = j.at("entities").at(1);
   EXPECT_EQ(dyn.at("type"), "Dynamic");
   EXPECT_EQ(dyn.at("params").at("urdf"), "${robot.model}");
 }
@@ -373,6 +376,7 @@ class ShippedDeployment : public ::testing::Test {
  protected:
   void SetUp() override {
     plugins_.addStatic("dynamics", &sot_plugin_register_dynamics);
+    plugins_.addStatic("device", &sot_plugin_register_device);
     ParamSchema schema;
     schema.add("dt", ParamType::Double, "a period").mandatory();
     factory_.add(
@@ -389,7 +393,6 @@ TEST_F(ShippedDeployment, TheAdultHumanoidRunsAtItsPeriodAndStandsOnItsSoles) {
   const std::string descriptor = R"({"name": "humanoid",
     "robot": "robots/adult_humanoid/robot.json",
     "entities": [{"name": "probe", "type": "PeriodProbe", "params": {"dt": "${robot.period}"}}],
-    "set": {"dynamic.position": "${robot.posture}"},
     "evaluate": ["dynamic.com", "dynamic.left-ankle", "dynamic.right-ankle"]})";
   auto g = loader_.loadText(descriptor, "humanoid.json", "");
   const double period = robotFile(kShipped[0]).at("period").get<double>();
