@@ -5,6 +5,7 @@ sot_add_plugin(operators SOURCES
   checks.cpp
   integration.cpp
   joint_limitator.cpp
+  oscillator.cpp
   plugin.cpp
   pose_ops.cpp
   rotation.cpp

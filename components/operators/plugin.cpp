@@ -3,6 +3,7 @@
 #include "arithmetic_ops.hpp"
 #include "integration.hpp"
 #include "joint_limitator.hpp"
+#include "oscillator.hpp"
 #include "pose_ops.hpp"
 #include "selection_ops.hpp"
 #include "variadic_operator.hpp"
@@ -35,4 +36,5 @@ SOT_PLUGIN(operators) {
                                JointLimitator::paramSchema());
   registry.add<Integrator>("Integrator", Integrator::kDoc, Integrator::paramSchema());
   registry.add<Derivator>("Derivator", Derivator::kDoc);
+  registry.add<Oscillator>("Oscillator", Oscillator::kDoc, Oscillator::paramSchema());
 }

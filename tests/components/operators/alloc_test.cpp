@@ -52,7 +52,8 @@ const char* const kDescriptor = R"({
     {"name": "qToRpy", "type": "QuaternionToRPY"},
     {"name": "jl", "type": "JointLimitator", "params": {"dt": 0.001}},
     {"name": "integ", "type": "Integrator", "params": {"initial": [0, 0, 0, 0, 0, 0]}},
-    {"name": "der", "type": "Derivator"}
+    {"name": "der", "type": "Derivator"},
+    {"name": "osc", "type": "Oscillator", "params": {"amplitude": [1, 2], "omega": 3}}
   ],
   "plugs": [
     {"from": "w6.value", "to": "sel.sin"}, {"from": "wm.matrix", "to": "selm.sin"},
@@ -137,7 +138,7 @@ TEST_F(AllOperators, EveryTypeIsDocumentedUsedHereAndReloadsFromItsExport) {
     EXPECT_FALSE(entry.doc.empty()) << entry.type;
     EXPECT_EQ(used.count(entry.type), 1u) << entry.type << " is not in the allocation test";
   }
-  EXPECT_EQ(types, 33);
+  EXPECT_EQ(types, 34);
   for (Time t = 0; t < 5; ++t) ASSERT_TRUE(graph_->scheduler.tick(t, graph_->period));
   const std::string text = exportDescriptor(*graph_, factory_);
   auto again = loader_.loadText(text, "export.json", "");
