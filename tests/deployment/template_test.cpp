@@ -74,6 +74,23 @@ TEST_F(DeploymentTest, VariablesComeFromTheRobotFileAndUnknownOnesAreErrors) {
   EXPECT_TRUE(hasDiagnostic(d, "/entities/2/name", "unterminated ${"));
 }
 
+TEST_F(DeploymentTest, InstanceArgsTakeTheFilesVariables) {
+  write("lib/t.json", kTemplates);
+  write("robots/r/robot.json", R"({"name": "rr", "posture": [0, 0.25, 0, 0], "period": 0.002})");
+  const std::string top = write("top.json", R"({"name": "t", "robot": "robots/r/robot.json",
+    "include": ["lib/t.json"],
+    "instances": [{"template": "plant", "args": {"name": "${robot.name}_a", "tilt": 0.1,
+                                                 "length": "${robot.period}"}}]})");
+  auto g = loader_.loadFile(top);
+  EXPECT_EQ(g->pool.entity("rr_a").call("getPendulumLength", {}).asDouble(), 0.002);
+  const std::string bad = write("bad.json", R"({"name": "t", "robot": "robots/r/robot.json",
+    "include": ["lib/t.json"],
+    "instances": [{"template": "plant", "args": {"name": "x", "tilt": "${robot.tilt}"}}]})");
+  const auto d = errorsOf(bad);
+  EXPECT_TRUE(hasDiagnostic(d, "/instances/0/args/tilt", "unknown variable ${robot.tilt}"))
+      << listed(d);
+}
+
 TEST_F(DeploymentTest, DollarDollarBraceIsALiteral) {
   const std::string top = write("top.json", R"({"name": "t", "plugins": ["tutorial"],
     "entities": [{"name": "ok", "type": "InvertedPendulum"}],

@@ -364,7 +364,11 @@ void Reader::instantiate(const SourceFile& file, const std::string& pointer) {
     return;
   }
   Variables vars = vars_;
-  const json args = valueOr(inst, "args", json::object());
+  // Args may use the file's own variables (a robot's posture as a posture task's target).
+  const Substituter sub(vars_, [this, &file](const std::string& ptr, const std::string& msg) {
+    diags_.add(file, ptr, msg);
+  });
+  const json args = sub.value(valueOr(inst, "args", json::object()), pointer + "/args");
   if (!it->second.body->is_object() || !bindArgs(file, pointer, it->second, args, vars)) return;
   const TemplateDef& def = it->second;
   Origin base{def.file, def.pointer, &file, pointer, name};
