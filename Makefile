@@ -41,9 +41,9 @@ configure: deps
 build: configure
 	cmake --build $(BUILD_DIR) -j $(JOBS)
 
-# Until the humanoid deployment and its dashboard exist, the tutorial deployment in real time.
-DEPLOYMENT ?= deploy/pendulum.json
-PRINT ?= robot.state
+# The whole-body humanoid demo in real time, printing how well each task is met.
+DEPLOYMENT ?= deploy/humanoid.json
+PRINT ?= right_hand.errorNorm,gaze.errorNorm,com.errorNorm,sot.residuals
 run: build
 	$(BUILD_DIR)/bin/sot check $(DEPLOYMENT)
 	$(BUILD_DIR)/bin/sot run $(DEPLOYMENT) --print $(PRINT)

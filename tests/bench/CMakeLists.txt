@@ -33,3 +33,10 @@ target_compile_definitions(sot-bench-dynamics PRIVATE
                            SOT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_test(NAME bench_dynamics_smoke COMMAND sot-bench-dynamics --benchmark_min_time=0.01)
 set_tests_properties(bench_dynamics_smoke PROPERTIES TIMEOUT 120)
+
+# The hierarchical solver against the upstream SVD cascade, and with joint limits binding
+# (README.md).
+add_executable(sot-bench-solver bench_solver.cpp)
+target_link_libraries(sot-bench-solver PRIVATE sot_solver_core benchmark::benchmark sot_warnings)
+add_test(NAME bench_solver_smoke COMMAND sot-bench-solver --benchmark_min_time=0.01)
+set_tests_properties(bench_solver_smoke PROPERTIES TIMEOUT 60)
