@@ -19,7 +19,8 @@ set_tests_properties(bench_runtime_smoke PROPERTIES TIMEOUT 60)
 # target, only variables (the library is orocos-kdl). Simbody refuses TALOS's non-physical
 # inertias: the bench uses the tests' physical copy of that URDF.
 find_package(orocos_kdl CONFIG REQUIRED)
-add_executable(sot-bench-dynamics bench_dynamics.cpp kdl_tree.cpp
+add_executable(sot-bench-dynamics bench_dynamics.cpp bench_dynamics_robots.cpp
+                                  bench_dynamics_runners.cpp kdl_tree.cpp
                                   ../components/dynamics/simbody_physical_copy.cpp
                                   ../components/dynamics/test_models.cpp)
 target_include_directories(sot-bench-dynamics SYSTEM PRIVATE ${orocos_kdl_INCLUDE_DIRS})
