@@ -12,6 +12,13 @@ using test::Clock;
 using test::Offset;
 using test::Sum;
 
+TEST(Signal, AStoredPoseStartsAsTheIdentity) {
+  Output<Homogeneous> pose(nullptr, "pose");
+  EXPECT_EQ(pose.peek().asHomogeneous(), Homogeneous::Identity());
+  Output<Vector> v(nullptr, "v");
+  EXPECT_EQ(v.peek().asVector().size(), 0);
+}
+
 TEST(Signal, ConstantOutputNeverCallsItsCallback) {
   Offset e("e");
   e.x.setConstant(2.0);

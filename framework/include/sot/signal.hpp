@@ -6,6 +6,7 @@
 #include <initializer_list>
 #include <limits>
 #include <string>
+#include <type_traits>
 #include <utility>
 #include <vector>
 
@@ -181,6 +182,16 @@ namespace detail {
 void checkSettable(const SignalBase& s, const Value& v);
 /// Throws sot::Error (NotPlugged) if computing `s` would read an unplugged input.
 void checkReadable(const SignalBase& s);
+/// What an output holds before its first computation or write: Eigen leaves fixed-size
+/// matrices uninitialised, so a pose starts as the identity.
+template <class T>
+T initialValue() {
+  if constexpr (std::is_same_v<T, Homogeneous>) {
+    return Homogeneous::Identity();
+  } else {
+    return T{};
+  }
+}
 }  // namespace detail
 
 /// An output signal: computed by a callback from declared dependencies, or constant.
@@ -260,7 +271,7 @@ class Output : public SignalBase {
  private:
   friend class Input<T>;
   Function fn_;
-  T value_{};
+  T value_ = detail::initialValue<T>();
 };
 
 /// An input signal: plugged to an output of the same type, or set to a constant.
