@@ -51,6 +51,16 @@ void Runtime::setGraph(std::unique_ptr<Graph> graph) noexcept {
 
 void Runtime::applyNow(Request& request) noexcept {
   request.apply(*graph_);
+  // A command that changed the graph (a task's add, the solver's push plug through the pool)
+  // leaves the schedule stale: it is rebuilt here, between two ticks. That allocates, as the
+  // change itself did; a graph that no longer compiles faults at the next tick.
+  if (graph_->scheduler.stale()) {
+    try {
+      graph_->scheduler.compile();
+    } catch (const std::exception& e) {
+      log_.log(LogLevel::Error, tick_, "the graph changed and does not compile: %s", e.what());
+    }
+  }
   stats_.requestApplied();
   // The poster may destroy the request as soon as it sees done: touch it no more.
   request.done_.store(true, std::memory_order_release);

@@ -147,6 +147,16 @@ TEST(rt_runtime, BatchRunsAreBitIdenticalAndSplitFree) {
   EXPECT_LT((last - directPendulum(initial, kTicks, kPeriod)).cwiseAbs().maxCoeff(), kTolerance);
 }
 
+TEST(rt_runtime, ARequestThatChangesTheGraphRecompilesTheSchedule) {
+  Runtime rt(makePendulumGraph(kPeriod, tilted(0.1)));
+  ASSERT_TRUE(rt.runBatch(10));
+  // What a command that plugs does (Task.add, SOT.push): the schedule goes stale.
+  rt.execute([](Graph& g) { g.pool.plug("K.force", "IP.force"); });
+  ASSERT_TRUE(rt.runBatch(10)) << rt.status().fault.data();
+  EXPECT_FALSE(rt.status().faulted);
+  EXPECT_EQ(rt.status().tick, 20);
+}
+
 TEST(rt_runtime, BatchAppliesRequestsBetweenTicks) {
   constexpr std::int64_t kHold = 100;
   Runtime rt(makePendulumGraph(kPeriod, tilted(0.1)));
@@ -208,10 +218,21 @@ TEST(rt_runtime, FaultStopsABatch) {
                 .cwiseAbs()
                 .maxCoeff(),
             kTolerance);
+  // A request that changes the topology is followed by a recompile; one that leaves a graph
+  // that does not compile (a scheduled signal reading an unplugged input) faults at the next
+  // tick.
   rt.execute([](Graph& g) { g.pool.create(tutorialFactory(), "FeedbackController", "K2"); });
+  EXPECT_TRUE(rt.runBatch(1)) << rt.status().fault.data();
+  rt.execute([](Graph& g) {
+    g.scheduler.addSignal(
+        g.pool.create(tutorialFactory(), "FeedbackController", "K3").signal("force"));
+  });
   EXPECT_FALSE(rt.runBatch(1));
   EXPECT_STREQ(rt.status().fault.data(), "the graph changed since compile()");
-  rt.execute([](Graph& g) { g.scheduler.compile(); });
+  rt.execute([](Graph& g) {
+    g.pool.remove("K3");
+    g.scheduler.compile();
+  });
   ASSERT_TRUE(rt.clearFault());
   EXPECT_TRUE(rt.runBatch(1));
 }

@@ -37,6 +37,8 @@ class Scheduler {
   /// entities were added, removed or plugged through the pool since compile().
   bool tick(Time t, double period) noexcept;
   bool faulted() const { return faulted_; }
+  /// True when entities were added, removed or plugged through the pool since compile().
+  bool stale() const { return generation_ != pool_.generation(); }
   void clearFault();
 
   const std::vector<SignalBase*>& schedule() const { return order_; }
