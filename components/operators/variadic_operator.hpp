@@ -24,31 +24,6 @@ struct VariadicOpBase : OpBase {
   void resize(std::size_t) {}
 };
 
-namespace detail {
-template <class T, std::size_t... I>
-void setFunctionOver(Output<T>& out, typename Output<T>::Function fn, SignalBase* const* deps,
-                     std::index_sequence<I...>) {
-  out.setFunction(std::move(fn), {deps[I]...});
-}
-}  // namespace detail
-
-/// Output::setFunction with a dependency list built at run time: the framework takes an
-/// initializer_list, so each possible length is expanded once at compile time.
-template <class T, std::size_t N = 1>
-void setFunctionOver(Output<T>& out, typename Output<T>::Function fn,
-                     const std::vector<SignalBase*>& deps) {
-  if constexpr (N > kMaxInputs) {
-    throw Error(ErrorCode::InvalidArgument,
-                "signal " + out.fullName() + ": at most " + std::to_string(kMaxInputs) + " inputs");
-  } else {
-    if (deps.size() == N) {
-      detail::setFunctionOver(out, std::move(fn), deps.data(), std::make_index_sequence<N>{});
-    } else {
-      setFunctionOver<T, N + 1>(out, std::move(fn), deps);
-    }
-  }
-}
-
 /// Inputs sinK... (n of them), output `sout = Op(inputs)`.
 template <class Op>
 class VariadicOperator final : public OperatorEntity<Op> {
@@ -104,8 +79,7 @@ class VariadicOperator final : public OperatorEntity<Op> {
   void bind() override {
     std::vector<SignalBase*> deps;
     for (auto& in : inputs_) deps.push_back(in.get());
-    setFunctionOver(
-        sout_, [this](Out& y, Time t) { compute(y, t); }, deps);
+    sout_.setFunction([this](Out& y, Time t) { compute(y, t); }, deps);
   }
   void compute(Out& y, Time t) {
     for (std::size_t i = 0; i < inputs_.size(); ++i) values_[i] = &(*inputs_[i])(t);

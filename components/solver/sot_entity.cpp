@@ -6,16 +6,14 @@
 #include <sot/pool.hpp>
 #include <sstream>
 
-#include "dependency_list.hpp"
 #include "sot_slot.hpp"
 
 namespace sot::solver {
 
 namespace {
 
-/// The static inputs control reads, then two or three per task.
-constexpr std::size_t kStaticInputs = 6;
-constexpr std::size_t kMaxTasks = (kMaxDependencies - kStaticInputs) / 3;
+/// A sanity bound on the stack's depth.
+constexpr std::size_t kMaxTasks = 40;
 
 double residualOf(const LevelReport& r) { return r.residual; }
 double rankOf(const LevelReport& r) { return static_cast<double>(r.rank); }
@@ -181,8 +179,8 @@ void Sot::stackChanged() {
   for (const auto& s : stack_) s->appendInputs(deps);
   const bool constant = control_.status() == SignalStatus::Constant;
   const Vector kept = control_.value();
-  declareFunction<Vector>(
-      control_, [this](Vector& u, Time t) { computeControl(u, t); }, deps, Recompute::EveryTick);
+  control_.setFunction([this](Vector& u, Time t) { computeControl(u, t); }, deps,
+                       Recompute::EveryTick);
   if (constant) control_.setConstant(kept);
   solver_.resetWarmStart();
 }

@@ -46,7 +46,7 @@ class FeatureStack {
   /// A feature without errordot contributes zeros.
   void stackErrordot(Vector& out, Time t) const;
 
-  /// With kMaxDependencies, what the stacked outputs' dependency lists allow.
+  /// A sanity bound: a task stacks a handful of features.
   static constexpr std::size_t kMaxFeatures = 32;
 
  private:

@@ -103,9 +103,10 @@ void SignalBase::setPeriod(Time ticks) {
   period_ = ticks;
 }
 
-void SignalBase::setDependencies(std::initializer_list<SignalBase*> deps, Recompute policy) {
+void SignalBase::setDependencies(SignalBase* const* deps, std::size_t n, Recompute policy) {
   deps_.clear();
-  for (SignalBase* d : deps) {
+  for (SignalBase* const* it = deps; it != deps + n; ++it) {
+    SignalBase* d = *it;
     if (d == nullptr || d == this) {
       throw Error(ErrorCode::InvalidArgument,
                   "signal " + fullName() + ": invalid dependency (null or itself)");

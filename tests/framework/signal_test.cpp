@@ -1,5 +1,9 @@
 #include <gtest/gtest.h>
 
+#include <memory>
+#include <string>
+#include <vector>
+
 #include <sot/error.hpp>
 #include <sot/pool.hpp>
 
@@ -17,6 +21,34 @@ TEST(Signal, AStoredPoseStartsAsTheIdentity) {
   EXPECT_EQ(pose.peek().asHomogeneous(), Homogeneous::Identity());
   Output<Vector> v(nullptr, "v");
   EXPECT_EQ(v.peek().asVector().size(), 0);
+}
+
+TEST(Signal, ADependencyListBuiltAtRunTimeIsFollowed) {
+  // What a task with N features does: N inputs, known only at run time.
+  Entity e("e");
+  std::vector<std::unique_ptr<Input<double>>> inputs;
+  std::vector<SignalBase*> deps;
+  for (int i = 0; i < 70; ++i) {
+    inputs.push_back(std::make_unique<Input<double>>(&e, "in" + std::to_string(i)));
+    inputs.back()->setConstant(1.0);
+    deps.push_back(inputs.back().get());
+  }
+  Output<double> sum(&e, "sum");
+  int calls = 0;
+  sum.setFunction(
+      [&](double& y, Time t) {
+        ++calls;
+        y = 0;
+        for (auto& in : inputs) y += (*in)(t);
+      },
+      deps);
+  EXPECT_EQ(sum.dependencies().size(), 70u);
+  EXPECT_EQ(sum(1), 70.0);
+  EXPECT_EQ(sum(2), 70.0);
+  EXPECT_EQ(calls, 1) << "nothing changed";
+  inputs[69]->setConstant(2.0);
+  EXPECT_EQ(sum(3), 71.0);
+  EXPECT_EQ(calls, 2);
 }
 
 TEST(Signal, ConstantOutputNeverCallsItsCallback) {

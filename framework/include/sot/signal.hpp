@@ -128,7 +128,14 @@ class SignalBase {
   SignalBase(Entity* entity, std::string name, Direction direction, ValueType type, Shape shape);
 
   const SignalBase* resolve() const { return source_ ? source_ : this; }
-  void setDependencies(std::initializer_list<SignalBase*> deps, Recompute policy);
+  void setDependencies(std::initializer_list<SignalBase*> deps, Recompute policy) {
+    setDependencies(deps.begin(), deps.size(), policy);
+  }
+  /// For entities whose inputs are known only at run time (a task's features, a solver's tasks).
+  void setDependencies(const std::vector<SignalBase*>& deps, Recompute policy) {
+    setDependencies(deps.data(), deps.size(), policy);
+  }
+  void setDependencies(SignalBase* const* deps, std::size_t n, Recompute policy);
   /// A change made from outside evaluation (constant, write, plug).
   void markChanged(Time t) {
     time_ = t;
@@ -215,6 +222,13 @@ class Output : public SignalBase {
   }
 
   void setFunction(Function fn, std::initializer_list<SignalBase*> deps,
+                   Recompute policy = Recompute::OnChange) {
+    fn_ = std::move(fn);
+    setDependencies(deps, policy);
+    setFunctionActive(true);
+  }
+  /// The same with a list built at run time.
+  void setFunction(Function fn, const std::vector<SignalBase*>& deps,
                    Recompute policy = Recompute::OnChange) {
     fn_ = std::move(fn);
     setDependencies(deps, policy);
