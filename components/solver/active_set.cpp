@@ -90,6 +90,21 @@ void HierarchicalSolver::startWorkingSet(int k, const Level* level) {
 }
 
 void HierarchicalSolver::factorActiveHard() {
+  if (factorWorkingSet()) return;
+  // The warm start no longer fits: more rows than directions left, or rows dependent in the
+  // basis, so no move puts them all on their bounds, and a least-squares compromise could
+  // push one beyond its other bound. Keep only the rows on their bounds at x, where the
+  // move is zero.
+  for (std::size_t i = 0; i < hard_.size(); ++i) {
+    HardRow& r = hard_[i];
+    if (r.side == 0) continue;
+    const double ax = hardA_.row(static_cast<Index>(i)).dot(x_);
+    if (std::abs(ax - bound(r)) > kBoundTolerance) r.side = 0;
+  }
+  factorWorkingSet();
+}
+
+bool HierarchicalSolver::factorWorkingSet() {
   activeHard_.clear();
   for (std::size_t i = 0; i < hard_.size(); ++i) {
     if (hard_[i].side != 0) activeHard_.push_back(static_cast<int>(i));
@@ -102,7 +117,7 @@ void HierarchicalSolver::factorActiveHard() {
   zpDim_ = d;
   xp_ = x_;
   auto t = hardLq_.input(h, d);
-  if (h == 0) return;
+  if (h == 0) return true;
   for (Index j = 0; j < h; ++j) {
     const int i = activeHard_[static_cast<std::size_t>(j)];
     const HardRow& r = hard_[static_cast<std::size_t>(i)];
@@ -115,11 +130,16 @@ void HierarchicalSolver::factorActiveHard() {
   zpOff_ = rank;
   zpDim_ = d - rank;
   // Warm-started rows may not be on their bounds yet: the least-norm move that puts them there.
-  if (rhs_.head(h).cwiseAbs().maxCoeff() > 0.0) {
-    auto y = y_.head(d);
-    hardLq_.solve(rhs_.head(h), 0.0, y);
-    xp_.noalias() += z * y;
+  if (rhs_.head(h).cwiseAbs().maxCoeff() == 0.0) return true;
+  auto y = y_.head(d);
+  hardLq_.solve(rhs_.head(h), 0.0, y);
+  xp_.noalias() += z * y;
+  for (Index j = 0; j < h; ++j) {
+    const int i = activeHard_[static_cast<std::size_t>(j)];
+    const double off = hardA_.row(i).dot(xp_) - bound(hard_[static_cast<std::size_t>(i)]);
+    if (std::abs(off) > kBoundTolerance) return false;
   }
+  return true;
 }
 
 void HierarchicalSolver::objectiveStep(int k, const Level* level, const Vector& target) {

@@ -136,6 +136,9 @@ class HierarchicalSolver {
   void solveWithInequalities(int k, const Level* level, const Vector& target);
   void startWorkingSet(int k, const Level* level);
   void factorActiveHard();
+  /// Factors the working set's hard rows and moves xp_ onto their bounds; false when that
+  /// move leaves one off its bound.
+  bool factorWorkingSet();
   void objectiveStep(int k, const Level* level, const Vector& target);
   bool lineSearch(int k, const Level* level);
   bool releaseWorst(int k, const Level* level, const Vector& target);

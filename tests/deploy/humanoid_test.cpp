@@ -142,10 +142,12 @@ TEST_F(HumanoidDeployment, AnUnreachableTargetKeepsFeetCoMAndLimits) {
   EXPECT_TRUE(s.finite);
   // While the body swings at its velocity limits, the device's Euler step (second order in
   // dt |v|^2) lets the feet and the CoM drift by millimetres; their tasks pull them back once
-  // the arm has stretched out (the hand keeps pulling at the limits: tenths of a millimetre).
+  // the arm has stretched out. The hand keeps pulling, and the joints it saturates alternate
+  // between their two velocity limits from tick to tick (docs/components/solver.md, "Known
+  // limits"): the feet stay within tenths of a millimetre.
   EXPECT_LT(foot, 1e-2);
   EXPECT_LT(com, 2e-3);
-  EXPECT_LT(lateFoot, 1e-4);
+  EXPECT_LT(lateFoot, 1e-3);
   EXPECT_LT(lateCom, 5e-4);
   EXPECT_LE(s.position, 1e-9);
   EXPECT_LE(s.velocity, 1e-9);

@@ -158,6 +158,68 @@ TEST(HierarchicalSolverInequalities, AHardBoundBeatsALowerEquality) {
   EXPECT_EQ(solver.reports()[1].rank, 1);
 }
 
+TEST(HierarchicalSolverInequalities, AWarmStartThatNoLongerFitsKeepsTheBounds) {
+  // |x_i| <= 1; then x0 + x1 + x2 = 0 and a row that is first empty; then x0 = -5, x1 = 5.
+  // The first solve ends with x0 and x1 held at their bounds. When the empty row becomes
+  // x2 = 0.5, one direction is left for the two warm-started bounds: no move puts both on
+  // their bounds, and the least-squares compromise overshoots x0's. The cold solve is the
+  // reference, and the brute force checks it.
+  Matrix middle = Matrix::Zero(2, 3);
+  middle.row(0).setOnes();
+  std::vector<OwnedLevel> levels{
+      {Matrix::Identity(3, 3), Vector::Constant(3, -1.0), Vector::Constant(3, 1.0)},
+      equalityLevel(middle, Vector::Zero(2)),
+      equalityLevel(Matrix::Identity(3, 3).topRows(2), Vector(Eigen::Vector2d(-5, 5)))};
+  HierarchicalSolver warm(3);
+  const Vector first = warm.solve(views(levels));
+  EXPECT_LT((first - Vector(Eigen::Vector3d(-1, 1, 0))).norm(), 1e-12);
+  levels[1].A(1, 2) = 1.0;
+  levels[1].lower(1) = levels[1].upper(1) = 0.5;
+  const Vector& x = warm.solve(views(levels));
+  EXPECT_LE(x.cwiseAbs().maxCoeff(), 1.0 + 1e-12) << x.transpose();
+  HierarchicalSolver cold(3);
+  const Vector& expected = cold.solve(views(levels));
+  EXPECT_LT((expected - bruteForce(levels, 3)).norm(), 1e-9);
+  EXPECT_LT((x - expected).norm(), 1e-9) << x.transpose() << " vs " << expected.transpose();
+  for (std::size_t k = 0; k < levels.size(); ++k) {
+    EXPECT_NEAR(warm.reports()[k].residual, cold.reports()[k].residual, 1e-9) << "level " << k;
+  }
+}
+
+TEST(HierarchicalSolverInequalities, WarmStartsAcrossRankChangesKeepTheBoxAndTheColdAnswer) {
+  // A control loop's sequence: a box, then levels whose rows fade in and out (rank changes
+  // under the warm start) and far targets that push many bounds active.
+  std::mt19937 rng(190);
+  const Index n = 8;
+  const Matrix a1 = randomMatrix(rng, 3, n, 3), a2 = randomMatrix(rng, 3, n, 3);
+  const Matrix b1 = randomMatrix(rng, 4, n, 4), b2 = randomMatrix(rng, 4, n, 4);
+  const Vector r1 = randomVector(rng, 3), r2 = 20.0 * randomVector(rng, 4);
+  std::vector<OwnedLevel> levels{
+      {Matrix::Identity(n, n), Vector::Constant(n, -1.0), Vector::Constant(n, 1.0)},
+      equalityLevel(a1, r1),
+      equalityLevel(b1, r2)};
+  HierarchicalSolver warm(n);
+  warm.options().damping = 1e-3;
+  HierarchicalSolver cold(n);
+  cold.options().damping = 1e-3;
+  double worstBox = 0.0, worstGap = 0.0;
+  for (int step = 0; step < 400; ++step) {
+    const double s = std::sin(0.07 * step), c = std::cos(0.05 * step);
+    levels[1].A = a1 + 0.5 * s * a2;
+    levels[1].A.row(2) *= std::max(0.0, c);  // a row that vanishes for a while
+    levels[1].lower = levels[1].upper = r1 * (1.0 + 0.3 * c);
+    levels[2].A = b1 + 0.4 * c * b2;
+    levels[2].lower = levels[2].upper = r2 * (1.0 + 0.5 * s);
+    const Vector& x = warm.solve(views(levels));
+    cold.resetWarmStart();
+    const Vector& expected = cold.solve(views(levels));
+    worstBox = std::max(worstBox, x.cwiseAbs().maxCoeff() - 1.0);
+    worstGap = std::max(worstGap, (x - expected).norm());
+  }
+  EXPECT_LE(worstBox, 1e-9);
+  EXPECT_LE(worstGap, 1e-8);
+}
+
 TEST(HierarchicalSolverInequalities, NaNSidesAreMissingSides) {
   Matrix a = Matrix::Identity(1, 1);
   std::vector<OwnedLevel> levels{{a, Vector::Constant(1, std::nan("")), Vector::Constant(1, 0.5)},
