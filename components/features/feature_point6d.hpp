@@ -3,6 +3,7 @@
 #include <sot/entity.hpp>
 
 #include "feature_support.hpp"
+#include "lie.hpp"
 
 namespace sot::features {
 
@@ -23,6 +24,9 @@ class FeaturePoint6d : public Entity {
   void computeJacobian(Matrix& j, Time t);
   void computeErrordot(Vector& d, Time t);
 
+  /// The pose error and its derivatives, computed with `error` and read by the other outputs,
+  /// which depend on `error` for that.
+  PoseError pe_;
   Input<Homogeneous> position_{this, "position"};
   Input<Matrix> jq_{this, "Jq", Shape{6, -1}};
   Input<Homogeneous> reference_{this, "reference"};
@@ -35,11 +39,11 @@ class FeaturePoint6d : public Entity {
   Output<Matrix> jacobian_{this,
                            "jacobian",
                            [this](Matrix& j, Time t) { computeJacobian(j, t); },
-                           {&position_, &jq_, &reference_, &selec_}};
+                           {&error_, &jq_, &selec_}};
   Output<Vector> errordot_{this,
                            "errordot",
                            [this](Vector& d, Time t) { computeErrordot(d, t); },
-                           {&position_, &reference_, &referenceVelocity_, &selec_}};
+                           {&error_, &referenceVelocity_, &selec_}};
 };
 
 }  // namespace sot::features

@@ -211,6 +211,10 @@ void FeatureStack::stackJacobian(Matrix& out, Time t) const {
     cols = j.cols();
     rows += m;
   }
+  if (active_.size() == 1) {
+    out = active_.front()->jacobian->value();  // one contiguous copy, not one per column
+    return;
+  }
   out.resize(rows, std::max<Eigen::Index>(cols, 0));
   Eigen::Index row = 0;
   for (const Slot* s : active_) {

@@ -41,3 +41,16 @@ add_executable(sot-bench-solver bench_solver.cpp)
 target_link_libraries(sot-bench-solver PRIVATE sot_solver_core benchmark::benchmark sot_warnings)
 add_test(NAME bench_solver_smoke COMMAND sot-bench-solver --benchmark_min_time=0.01)
 set_tests_properties(bench_solver_smoke PROPERTIES TIMEOUT 60)
+
+# A whole tick of deploy/humanoid.json through the graph against the same computations called
+# directly (README.md). It loads the real plugins, and uses their static libraries' functions
+# for the direct code.
+add_executable(sot-bench-tick bench_tick.cpp direct_humanoid.cpp)
+target_link_libraries(sot-bench-tick PRIVATE sot_dynamics_model sot_features_static
+                                             sot_operators_static sot_device_static
+                                             sot_solver_core benchmark::benchmark sot_warnings)
+target_compile_definitions(sot-bench-tick PRIVATE SOT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_dependencies(sot-bench-tick sot_dynamics sot_device sot_features sot_tasks sot_solver
+                 sot_operators)
+add_test(NAME bench_tick_smoke COMMAND sot-bench-tick --benchmark_min_time=0.01)
+set_tests_properties(bench_tick_smoke PROPERTIES TIMEOUT 120)

@@ -156,6 +156,25 @@ TEST_F(SotTest, WrongSizesFailTheTickNamingTheTask) {
   EXPECT_TRUE(g->scheduler.tick(2, g->period)) << g->scheduler.fault();
 }
 
+TEST_F(SotTest, ANonFiniteJacobianEntryFailsTheTickAndAHugeFiniteOneDoesNot) {
+  auto g = load(R"({"dimension": 3, "stack": ["t1", "t2"]})");
+  Time t = 0;
+  for (int kind = 0; kind < 3; ++kind) {
+    for (int k = 0; k < 6; ++k) {
+      g->pool.signal("t2.corrupt").setValue(Value(Vector(Eigen::Vector3d(k % 2, k / 2, kind))));
+      EXPECT_FALSE(g->scheduler.tick(t++, g->period)) << "entry " << k << ", kind " << kind;
+      EXPECT_STREQ(g->scheduler.fault(), "signal sot.control: task t2: jacobian is not finite");
+      g->scheduler.clearFault();
+    }
+  }
+  // Entries whose plain sum overflows are still finite.
+  g->pool.signal("t2.corrupt").setValue(Value(Vector()));
+  Matrix huge = Matrix::Constant(2, 3, 1e308);
+  huge(1, 2) = -1e308;
+  g->pool.signal("t2.J").setValue(Value(huge));
+  EXPECT_TRUE(g->scheduler.tick(t, g->period)) << g->scheduler.fault();
+}
+
 TEST_F(SotTest, ADeletedTaskIsReportedAtCompile) {
   auto g = load(R"({"dimension": 3, "stack": ["t1", "t2"]})");
   g->pool.remove("t2");

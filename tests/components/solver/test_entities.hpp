@@ -1,6 +1,7 @@
 #pragma once
 
 #include <cmath>
+#include <limits>
 #include <sot/entity.hpp>
 #include <sot/plugin.hpp>
 
@@ -10,15 +11,28 @@
 namespace sot::solver::test {
 
 /// jacobian = J, task = b (1 + swing sin(0.05 t)): a level J qdot = task whose target can move.
+/// `corrupt` = (row, column, kind) makes that Jacobian entry NaN (kind 0), +inf (1) or -inf (2),
+/// as a diverging computation would: constants refuse non-finite numbers.
 class TestTask : public Entity {
  public:
   explicit TestTask(const std::string& name) : Entity(name) {}
 
  private:
+  void jacobian(Matrix& m, Time t) {
+    m = J_(t);
+    const Vector& c = corrupt_(t);
+    if (c.size() != 3) return;
+    const double inf = std::numeric_limits<double>::infinity();
+    const double kinds[] = {std::numeric_limits<double>::quiet_NaN(), inf, -inf};
+    m(static_cast<Eigen::Index>(c(0)), static_cast<Eigen::Index>(c(1))) =
+        kinds[static_cast<int>(c(2))];
+  }
   Input<Matrix> J_{this, "J"};
   Input<Vector> b_{this, "b"};
   Input<double> swing_{this, "swing", 0.0};
-  Output<Matrix> jacobian_{this, "jacobian", [this](Matrix& m, Time t) { m = J_(t); }, {&J_}};
+  Input<Vector> corrupt_{this, "corrupt", Vector()};
+  Output<Matrix> jacobian_{
+      this, "jacobian", [this](Matrix& m, Time t) { jacobian(m, t); }, {&J_, &corrupt_}};
   Output<Vector> task_{this,
                        "task",
                        [this](Vector& v, Time t) {
