@@ -1,7 +1,20 @@
+# The remote API's method table (docs/protocol.md), independent of the transport.
+add_library(sot_api STATIC api/dispatcher.cpp api/methods.cpp api/subscriptions.cpp)
+target_link_libraries(sot_api PUBLIC sot_framework PRIVATE nlohmann_json::nlohmann_json sot_warnings)
+target_include_directories(sot_api PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/api)
+
+# The API server over websocketpp: server.cpp is the only unit that includes it.
+add_library(sot_server STATIC server/server.cpp server/http_rules.cpp)
+target_link_libraries(sot_server PUBLIC sot_api PRIVATE websocketpp::websocketpp Boost::headers
+                      Threads::Threads sot_warnings)
+target_include_directories(sot_server PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/server)
+
 # The `sot` command line: loads deployments, runs them, checks them, draws their graph.
-add_executable(sot cli/main.cpp cli/options.cpp cli/run.cpp cli/check.cpp cli/describe.cpp)
+add_executable(sot cli/main.cpp cli/options.cpp cli/run.cpp cli/serve.cpp cli/call.cpp cli/check.cpp cli/describe.cpp)
 # Heavy headers (nlohmann) stay in these few translation units.
-target_link_libraries(sot PRIVATE sot_framework sot_warnings)
+target_link_libraries(sot PRIVATE sot_framework sot_server Boost::headers sot_warnings)
 # The plugins a deployment names are built with it.
 add_dependencies(sot sot_tutorial sot_dynamics sot_features sot_tasks sot_device sot_operators sot_solver)
-target_compile_definitions(sot PRIVATE SOT_VERSION="${PROJECT_VERSION}")
+target_compile_definitions(sot PRIVATE SOT_VERSION="${PROJECT_VERSION}"
+                                      SOT_WEB_DIR="${CMAKE_CURRENT_SOURCE_DIR}/dashboard")
+

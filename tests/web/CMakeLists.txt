@@ -3,3 +3,18 @@ sot_add_test(cli_test SOURCES cli_test.cpp process.cpp LINK sot_tutorial_model)
 target_compile_definitions(cli_test PRIVATE SOT_CLI="$<TARGET_FILE:sot>"
                                             SOT_TEST_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(cli_test sot)
+
+# The API server, real on a free loopback port, with real HTTP and WebSocket clients.
+sot_add_test(api_server_test SOURCES api_methods_test.cpp api_errors_test.cpp api_stream_test.cpp
+             http_client.cpp ws_client.cpp stalled_client.cpp LINK sot_server Boost::headers websocketpp::websocketpp
+             nlohmann_json::nlohmann_json)
+target_compile_definitions(api_server_test PRIVATE SOT_TEST_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_dependencies(api_server_test sot_tutorial)
+
+sot_add_test(http_rules_test SOURCES http_rules_test.cpp LINK sot_server)
+
+sot_add_test(cli_call_test SOURCES cli_call_test.cpp process.cpp LINK Boost::headers
+             nlohmann_json::nlohmann_json)
+target_compile_definitions(cli_call_test PRIVATE SOT_CLI="$<TARGET_FILE:sot>"
+                                                 SOT_TEST_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_dependencies(cli_call_test sot)

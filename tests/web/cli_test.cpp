@@ -58,7 +58,8 @@ TEST(SotCli, BatchRunsAreByteIdentical) {
 }
 
 TEST(SotCli, RealTimeRunsForItsDurationAndReportsStatistics) {
-  const auto r = sot({"run", kPendulum, "--duration", "1.2", "--print", "robot.state"});
+  const auto r =
+      sot({"run", kPendulum, "--duration", "1.2", "--print", "robot.state", "--port", "0"});
   ASSERT_EQ(r.exitCode, 0) << r.err;
   EXPECT_NE(r.out.find("running: pendulum, period 0.001 s"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("\"robot.state\":"), std::string::npos) << r.out;
@@ -105,7 +106,7 @@ TEST(SotCli, TypesAndDescribeDocumentWhatPluginsProvide) {
 }
 
 TEST(SotCli, HelpAndUsageErrors) {
-  for (const char* cmd : {"run", "check", "graph", "types", "describe"}) {
+  for (const char* cmd : {"run", "check", "graph", "types", "describe", "call"}) {
     const auto h = sot({cmd, "--help"});
     EXPECT_EQ(h.exitCode, 0) << cmd;
     EXPECT_EQ(h.out.rfind(std::string("usage: sot ") + cmd, 0), 0u) << h.out;

@@ -11,7 +11,9 @@ const char* const kHelp = R"(usage: sot COMMAND [ARGS]
 Whole-body robot control: load a deployment descriptor, run its control loop, check it, draw it.
 
 commands:
-  run DEPLOYMENT.json [--paused]          run in real time until interrupted (Ctrl-C)
+  run DEPLOYMENT.json [--port P] [--bind ADDR] [--token T] [--paused]
+                                          run in real time until interrupted (Ctrl-C), serving
+                                          the API and the dashboard
   run DEPLOYMENT.json --ticks N [--print ENT.SIG[,ENT.SIG...]]
                                           batch: N ticks as fast as possible, one JSON line per
                                           tick: {"tick": k, "time": t, "values": {...}}
@@ -20,6 +22,8 @@ commands:
                                           the graph without running it
   types [--json]                          the entity types the plugins provide
   describe TYPE [--json]                  a type's params, signals and commands
+  call [--url URL] [--token T] METHOD ['{params}']
+                                          one JSON-RPC call to a running `sot run`
   help [COMMAND]                          this text, or a command's
 
 `sot COMMAND --help` describes each command.
@@ -33,10 +37,11 @@ exit codes:
 environment:
   SOT_PLUGIN_PATH    colon-separated folders searched for plugins before the built-in one
   SOT_PROJECT_ROOT   where relative paths resolve when not found beside the descriptor
+  SOT_TOKEN          the token `sot call` sends when --token is not given
 )";
 
 constexpr int kUnknown = -1;
-const char* const kCommands = "commands: run, check, graph, types, describe, help";
+const char* const kCommands = "commands: run, check, graph, types, describe, call, help";
 
 /// Runs a subcommand, or returns kUnknown.
 int run(const std::string& command, const std::vector<std::string>& args) {
@@ -45,6 +50,7 @@ int run(const std::string& command, const std::vector<std::string>& args) {
   if (command == "graph") return sot::cli::graphCommand(args);
   if (command == "types") return sot::cli::typesCommand(args);
   if (command == "describe") return sot::cli::describeCommand(args);
+  if (command == "call") return sot::cli::callCommand(args);
   return kUnknown;
 }
 

@@ -44,5 +44,6 @@ int checkCommand(const std::vector<std::string>& args);
 int graphCommand(const std::vector<std::string>& args);
 int typesCommand(const std::vector<std::string>& args);
 int describeCommand(const std::vector<std::string>& args);
+int callCommand(const std::vector<std::string>& args);
 
 }  // namespace sot::cli

@@ -6,6 +6,7 @@
 #include <sot/runtime.hpp>
 
 #include "options.hpp"
+#include "serve.hpp"
 #include "session.hpp"
 
 namespace sot::cli {
@@ -13,7 +14,8 @@ namespace sot::cli {
 namespace {
 
 const char* const kRunHelp =
-    R"(usage: sot run DEPLOYMENT.json [--paused] [--print SIGS] [--duration S]
+    R"(usage: sot run DEPLOYMENT.json [--port 8080] [--bind 127.0.0.1] [--token T] [--static DIR]
+                               [--paused] [--print SIGS] [--duration S] [--no-server]
        sot run DEPLOYMENT.json --ticks N [--print ENT.SIG[,ENT.SIG...]]
 
 Loads a deployment and runs its control loop.
@@ -21,7 +23,11 @@ Loads a deployment and runs its control loop.
 Real time (without --ticks): the loop ticks at the deployment's period against the monotonic
 clock until SIGINT (Ctrl-C) or SIGTERM, or for --duration seconds, then prints the loop
 statistics. --paused starts it paused. --print prints the named signals once per second, as
-the JSON lines below. --port, --bind and --token are accepted for the API server.
+the JSON lines below. The API server (docs/protocol.md) and the dashboard listen on --bind
+(127.0.0.1) and --port (8080; 0 picks a free port): it prints `token: T` (when --token is not
+given, a random one) and `listening: http://HOST:PORT/` once ready. Writes need the token; bound
+to an address other than loopback, every call needs it. --static serves the dashboard from
+another folder; --no-server runs the loop alone.
 
 Batch (--ticks N): no wall clock; computes ticks 0 to N-1 as fast as possible and prints, after
 each, one JSON line
@@ -144,7 +150,8 @@ double seconds(const std::string& text) {
   return d;
 }
 
-int realTime(std::unique_ptr<Graph> graph, const Options& o) {
+int realTime(std::unique_ptr<Graph> graph, const Options& o, Session& session,
+             const std::string& descriptorDir) {
   const double duration = o.has("duration") ? seconds(o.get("duration")) : 0.0;
   const Printed printed = printedSignals(*graph, o);
   // The loop thread inherits this mask, so the signals reach only sigtimedwait below.
@@ -162,6 +169,16 @@ int realTime(std::unique_ptr<Graph> graph, const Options& o) {
   const auto watch = names.empty() ? nullptr : runtime.watch(names);
   SignalSnapshot snapshot;
   runtime.start(o.has("paused"));
+  std::unique_ptr<ApiService> api;
+  if (!o.has("no-server")) {
+    try {
+      api = std::make_unique<ApiService>(runtime, session, o, descriptorDir);
+    } catch (const Error& e) {
+      std::fprintf(stderr, "sot run: %s\n", e.what());
+      runtime.stop();
+      return kFailure;
+    }
+  }
   std::printf("running: %s, period %g s%s; stop with Ctrl-C\n", name.c_str(), period,
               o.has("paused") ? ", paused" : "");
   std::fflush(stdout);
@@ -180,6 +197,7 @@ int realTime(std::unique_ptr<Graph> graph, const Options& o) {
     }
     if (duration > 0 && std::chrono::duration<double>(now - start).count() >= duration) break;
   }
+  api.reset();
   runtime.stop();
   drainLog(runtime);
   printStats(runtime.stats());
@@ -194,8 +212,9 @@ int realTime(std::unique_ptr<Graph> graph, const Options& o) {
 
 int runCommand(const std::vector<std::string>& args) {
   try {
-    const Options o = parseOptions(args, {"help", "paused"},
-                                   {"ticks", "print", "duration", "port", "bind", "token"});
+    const Options o =
+        parseOptions(args, {"help", "paused", "no-server"},
+                     {"ticks", "print", "duration", "port", "bind", "token", "static"});
     if (o.has("help")) {
       std::fputs(kRunHelp, stdout);
       return kOk;
@@ -206,16 +225,19 @@ int runCommand(const std::vector<std::string>& args) {
     if (o.has("ticks") && (o.has("duration") || o.has("paused"))) {
       throw UsageError("--duration and --paused apply to real time; batch runs take --ticks only");
     }
-    for (const char* server : {"port", "bind", "token"}) {
-      if (o.has(server)) {
-        std::fprintf(stderr, "sot run: note: --%s is ignored: this build has no API server yet\n",
-                     server);
+    for (const char* server : {"port", "bind", "token", "static", "no-server"}) {
+      if (o.has("ticks") && o.has(server)) {
+        throw UsageError(std::string("--") + server + " applies to real time, not to --ticks");
       }
     }
     Session session;
     auto graph = session.load(o.positional.front());
     if (!graph) return kInvalidDeployment;
-    return o.has("ticks") ? batch(std::move(graph), o) : realTime(std::move(graph), o);
+    if (o.has("ticks")) return batch(std::move(graph), o);
+    const std::string path = o.positional.front();
+    const std::size_t slash = path.find_last_of('/');
+    return realTime(std::move(graph), o, session,
+                    slash == std::string::npos ? std::string(".") : path.substr(0, slash));
   } catch (const UsageError& e) {
     std::fprintf(stderr, "sot run: %s\n", e.what());
     return kUsage;

@@ -1,0 +1,194 @@
+// Every error code, and hostile input over HTTP and WebSocket: after each case the loop still
+// ticks and the server still answers.
+#include <cmath>
+
+#include "api_server_fixture.hpp"
+
+namespace sot::test {
+namespace {
+
+using std::chrono::milliseconds;
+
+TEST_F(ApiServer, EveryErrorCodeNamesWhatIsAtFault) {
+  const auto code = [&](const std::string& method, const Json& params, const std::string& token,
+                        int expected, const std::string& mention) {
+    const Json r = call(method, params, token);
+    ASSERT_TRUE(r.contains("error")) << method << " " << params.dump() << ": " << r.dump();
+    EXPECT_EQ(errorCode(r), expected) << method << " " << params.dump() << ": " << r.dump();
+    const std::string message = r["error"].value("message", "");
+    EXPECT_NE(message.find(mention), std::string::npos) << message;
+  };
+  code("nope.method", Json::object(), kToken, -32601, "nope.method");
+  code("signal.set", {{"signal", "controller.gain"}, {"value", {0, 0, 0, 0}}}, "", -32001,
+       "signal.set");
+  code("entity.describe", {{"name", "ghost"}}, kToken, -32002, "ghost");
+  code("signal.get", {{"signal", "controller.ghost"}}, kToken, -32002, "ghost");
+  code("entity.create", {{"name", "controller"}, {"type", "FeedbackController"}}, kToken, -32003,
+       "controller");
+  code("signal.plug", {{"from", "robot.state"}, {"to", "robot.force"}}, kToken, -32004,
+       "robot.force");
+  // A value the next tick would fail on is refused, and the graph keeps the old one.
+  const Json gain = result("signal.get", {{"signal", "controller.gain"}})["value"];
+  code("signal.set", {{"signal", "controller.gain"}, {"value", {1, 2}}}, kToken, -32602,
+       "controller.force: gain has size 2 but state has size 4");
+  EXPECT_EQ(result("signal.get", {{"signal", "controller.gain"}})["value"], gain);
+  code("signal.set", {{"signal", "controller.gain"}, {"value", "fast"}}, kToken, -32602,
+       "controller.gain");
+  code("signal.get", {{"signal", 5}}, kToken, -32602, "params.signal");
+  code("signal.get", Json::object(), kToken, -32602, "params.signal");
+  code("runtime.step", {{"ticks", 3}}, kToken, -32009, "paused");
+  code("runtime.step", {{"ticks", -1}}, kToken, -32602, "params.ticks");
+  code("signal.subscribe", {{"signals", {"robot.state"}}, {"rate_hz", 10}}, kToken, -32011,
+       "WebSocket");
+  code("signal.unplug", {{"signal", "controller.gain"}}, kToken, -32602, "not plugged");
+  code("command.call", {{"entity", "robot"}, {"command", "setCartMass"}, {"args", {"heavy"}}},
+       kToken, -32602, "args[0]");
+  code("command.call", {{"entity", "robot"}, {"command", "fly"}}, kToken, -32002, "fly");
+  code("auth", {{"token", "guess"}}, "", -32001, "wrong token");
+  const Json bad = call("deployment.load", {{"descriptor", {{"name", "x"}, {"entities", 3}}}});
+  EXPECT_EQ(errorCode(bad), -32008) << bad.dump();
+  ASSERT_TRUE(bad["error"]["data"]["diagnostics"].is_array());
+  EXPECT_EQ(bad["error"]["data"]["diagnostics"][0]["pointer"], "/entities");
+  // Unplugging an input the schedule needs is refused and leaves the graph as it was.
+  code("signal.unplug", {{"signal", "controller.state"}}, kToken, -32006, "controller.state");
+  expectAlive();
+}
+
+TEST_F(ApiServer, MalformedMessagesGetJsonRpcErrors) {
+  const std::vector<std::pair<std::string, int>> cases = {
+      {"{", -32700},
+      {"", -32700},
+      {"\xff\xfe", -32700},
+      {"[]", -32600},
+      {"42", -32600},
+      {"\"runtime.info\"", -32600},
+      {R"({"method": "runtime.info", "id": 1})", -32600},
+      {R"({"jsonrpc": "1.0", "method": "runtime.info", "id": 1})", -32600},
+      {R"({"jsonrpc": "2.0", "method": 5, "id": 1})", -32600},
+      {R"({"jsonrpc": "2.0", "method": "runtime.info", "id": {"a": 1}})", -32600},
+      {R"({"jsonrpc": "2.0", "method": "runtime.info", "params": 3, "id": 1})", -32600},
+      {R"({"jsonrpc": "2.0", "method": "entity.describe", "params": ["robot"], "id": 1})", -32602},
+      {R"({"jsonrpc": "2.0", "method": "signal.set", "params": {"signal": "controller.gain", "value": [1, 2, 3, NaN]}, "id": 1})",
+       -32700},
+      {R"({"jsonrpc": "2.0", "method": "signal.set", "params": {"signal": "controller.gain", "value": [1, 2, 3, 1e999]}, "id": 1})",
+       -32700},
+      {std::string(100, '[') + std::string(100, ']'), -32600},
+  };
+  for (const auto& [body, expected] : cases) {
+    const HttpResponse r = rpc(port_, body, kToken);
+    ASSERT_EQ(r.status, 200) << body;
+    const Json reply = Json::parse(r.body, nullptr, false);
+    const Json& one = reply.is_array() ? reply[0] : reply;
+    EXPECT_EQ(one["error"]["code"], expected) << body << " -> " << r.body;
+  }
+  expectAlive();
+}
+
+TEST_F(ApiServer, HttpRefusalsAreStatusesWithAMessage) {
+  const std::map<std::string, std::string> json{{"Content-Type", "application/json"}};
+  const std::string info = R"({"jsonrpc": "2.0", "method": "runtime.info", "id": 1})";
+  auto withHeader = [&](const std::string& k, const std::string& v) {
+    auto h = json;
+    h[k] = v;
+    return h;
+  };
+  EXPECT_EQ(http(port_, "POST", "/rpc", withHeader("Host", "evil.example:80"), info).status, 403);
+  EXPECT_EQ(http(port_, "POST", "/rpc", withHeader("Origin", "http://evil.example"), info).status,
+            403);
+  EXPECT_EQ(http(port_, "POST", "/rpc",
+                 withHeader("Origin", "http://127.0.0.1:" + std::to_string(port_)), info)
+                .status,
+            200);
+  EXPECT_EQ(http(port_, "POST", "/rpc", {{"Content-Type", "text/plain"}}, info).status, 415);
+  EXPECT_EQ(http(port_, "GET", "/rpc").status, 405);
+  EXPECT_EQ(http(port_, "DELETE", "/index.html").status, 405);
+  EXPECT_EQ(http(port_, "POST", "/rpc", withHeader("Authorization", "Bearer wrong"), info).status,
+            401);
+  const HttpResponse huge = http(port_, "POST", "/rpc", json, std::string(2u << 20, ' '));
+  EXPECT_TRUE(huge.status == 413 || huge.status == 400) << huge.status;
+  for (const char* path : {"/../CMakeLists.txt", "/%2e%2e/CMakeLists.txt", "/.git/config",
+                           "/a/../../x", "/%00", "/..%2fCMakeLists.txt", "/nope.js"}) {
+    EXPECT_EQ(http(port_, "GET", path).status, 404) << path;
+  }
+  const HttpResponse index = http(port_, "GET", "/");
+  EXPECT_EQ(index.status, 200);
+  EXPECT_EQ(index.headers.at("content-type"), "text/html; charset=utf-8");
+  EXPECT_EQ(index.headers.at("cache-control"), "no-cache");
+  const HttpResponse again =
+      http(port_, "GET", "/index.html", {{"If-None-Match", index.headers.at("etag")}});
+  EXPECT_EQ(again.status, 304);
+  const HttpResponse health = http(port_, "GET", "/health");
+  EXPECT_EQ(health.status, 200);
+  EXPECT_EQ(Json::parse(health.body)["status"], "ok");
+  EXPECT_EQ(rawHttp(port_, "garbage\r\n\r\n").status, 400);
+  expectAlive();
+}
+
+TEST_F(ApiServer, WebSocketSecurity) {
+  const std::string origin = "http://127.0.0.1:" + std::to_string(port_);
+  {
+    WsClient foreign(port_, "/api", {{"Origin", "http://evil.example"}});
+    EXPECT_FALSE(foreign.connected());
+    EXPECT_EQ(foreign.handshakeStatus(), 403);
+  }
+  {
+    WsClient wrongToken(port_, "/api?token=nope");
+    EXPECT_FALSE(wrongToken.connected());
+    EXPECT_EQ(wrongToken.handshakeStatus(), 401);
+  }
+  {
+    WsClient elsewhere(port_, "/other");
+    EXPECT_EQ(elsewhere.handshakeStatus(), 404);
+  }
+  WsClient reader(port_, "/api", {{"Origin", origin}});
+  ASSERT_TRUE(reader.connected());
+  reader.send(
+      R"({"jsonrpc": "2.0", "method": "signal.set", "params": {"signal": "controller.gain", "value": [0, 0, 0, 0]}, "id": 1})");
+  EXPECT_NE(reader.reply(1, milliseconds(2000)).value_or("").find("-32001"), std::string::npos);
+  reader.send(std::string(R"({"jsonrpc": "2.0", "method": "auth", "params": {"token": ")") +
+              kToken + R"("}, "id": 2})");
+  EXPECT_NE(reader.reply(2, milliseconds(2000)).value_or("").find("authenticated"),
+            std::string::npos);
+  reader.send(
+      R"({"jsonrpc": "2.0", "method": "signal.get", "params": {"signal": "controller.gain"}, "id": 3})");
+  EXPECT_NE(reader.reply(3, milliseconds(2000)).value_or("").find("result"), std::string::npos);
+  WsClient writer(port_, std::string("/api?token=") + kToken);
+  ASSERT_TRUE(writer.connected());
+  writer.send(
+      R"({"jsonrpc": "2.0", "method": "signal.set", "params": {"signal": "controller.gain", "value": [0, 0, 0, 0]}, "id": 4})");
+  EXPECT_NE(writer.reply(4, milliseconds(2000)).value_or("").find("tick"), std::string::npos);
+  // A message above the size limit closes the connection; others are untouched.
+  writer.send(std::string(2u << 20, ' '));
+  for (int i = 0; i < 100 && !writer.closedByServer(); ++i) {
+    std::this_thread::sleep_for(milliseconds(10));
+  }
+  EXPECT_TRUE(writer.closedByServer());
+  reader.send(R"({"jsonrpc": "2.0", "method": "runtime.info", "id": 5})");
+  EXPECT_TRUE(reader.reply(5, milliseconds(2000)).has_value());
+  expectAlive();
+}
+
+TEST_F(ApiServer, WritesAreRateLimitedPerClient) {
+  WsClient writer(port_, std::string("/api?token=") + kToken);
+  ASSERT_TRUE(writer.connected());
+  const int n = 600;  // above the default burst of 400
+  for (int i = 0; i < n; ++i) {
+    writer.send(
+        R"({"jsonrpc": "2.0", "method": "signal.set", "params": {"signal": "controller.gain", "value": [0, 0, 0, 0]}, "id": )" +
+        std::to_string(100 + i) + "}");
+  }
+  int limited = 0, answered = 0;
+  for (int i = 0; i < n; ++i) {
+    const auto r = writer.reply(100 + i, milliseconds(5000));
+    if (!r) break;
+    ++answered;
+    limited += r->find("-32012") != std::string::npos ? 1 : 0;
+  }
+  EXPECT_EQ(answered, n);
+  EXPECT_GT(limited, 0);
+  EXPECT_LT(limited, n - 300);
+  expectAlive();
+}
+
+}  // namespace
+}  // namespace sot::test

@@ -1,0 +1,128 @@
+// Every method of the contract over HTTP POST /rpc, against a real server.
+#include <cmath>
+
+#include "api_server_fixture.hpp"
+
+namespace sot::test {
+namespace {
+
+TEST_F(ApiServer, RuntimeInfoStatsAndStateChanges) {
+  const Json info = result("runtime.info");
+  EXPECT_EQ(info["version"], api::kProtocolVersion);
+  EXPECT_EQ(info["state"], "running");
+  EXPECT_EQ(info["deployment"], "pendulum");
+  EXPECT_DOUBLE_EQ(info["period"].get<double>(), 0.001);
+  EXPECT_NEAR(info["time"].get<double>(), info["tick"].get<double>() * 0.001, 1e-12);
+  const Json stats = result("runtime.stats");
+  EXPECT_GT(stats["ticks"].get<int>(), 0);
+  EXPECT_GT(stats["compute_us"]["p99"].get<double>(), 0.0);
+
+  const std::int64_t paused = result("runtime.pause")["tick"];
+  EXPECT_EQ(result("runtime.info")["state"], "paused");
+  EXPECT_EQ(result("runtime.step", {{"ticks", 5}})["tick"], paused + 5);
+  EXPECT_EQ(result("runtime.info")["tick"], paused + 5);
+  result("runtime.start");
+  EXPECT_EQ(result("runtime.info")["state"], "running");
+  expectAlive();
+}
+
+TEST_F(ApiServer, FactoryEntitiesAndTheGraph) {
+  bool found = false;
+  for (const Json& t : result("factory.list")) {
+    found |= t["type"] == "FeedbackController" && t["plugin"] == "tutorial";
+  }
+  EXPECT_TRUE(found);
+  const Json list = result("entity.list");
+  ASSERT_EQ(list.size(), 2u);
+  EXPECT_EQ(list[1], (Json{{"name", "controller"}, {"type", "FeedbackController"}}));
+  const Json d = result("entity.describe", {{"name", "controller"}});
+  EXPECT_EQ(d["type"], "FeedbackController");
+  EXPECT_EQ(d["signals"].size(), 3u);
+  const Json g = result("graph.get");
+  EXPECT_EQ(g["edges"].size(), 2u);
+  EXPECT_NE(result("graph.dot")["dot"].get<std::string>().find("digraph"), std::string::npos);
+}
+
+TEST_F(ApiServer, SignalsGetSetPlugAndUnplug) {
+  const Json gain = result("signal.get", {{"signal", "controller.gain"}});
+  EXPECT_EQ(gain["type"], "vector");
+  ASSERT_EQ(gain["value"].size(), 4u);
+  EXPECT_TRUE(gain["time"].is_null()) << "a constant was never computed";
+  const Json state = result("signal.get", {{"signal", "robot.state"}});
+  EXPECT_TRUE(state["time"].is_number());
+
+  const Json zero = Json::array({0.0, 0.0, 0.0, 0.0});
+  const std::int64_t at =
+      result("signal.set", {{"signal", "controller.gain"}, {"value", zero}})["tick"];
+  EXPECT_GE(at, 0);
+  EXPECT_EQ(result("signal.get", {{"signal", "controller.gain"}})["value"], zero);
+  // With no feedback the force read at the next tick is 0.
+  std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  EXPECT_EQ(result("signal.get", {{"signal", "controller.force"}})["value"].get<double>(), 0.0);
+
+  result("signal.unplug", {{"signal", "robot.force"}});
+  // Unplugged, the input falls back to its constant.
+  EXPECT_EQ(result("entity.describe", {{"name", "robot"}})["signals"][0]["status"], "constant");
+  expectAlive();
+  result("signal.plug", {{"from", "controller.force"}, {"to", "robot.force"}});
+  EXPECT_EQ(result("entity.describe", {{"name", "robot"}})["signals"][0]["source"],
+            "controller.force");
+  expectAlive();
+}
+
+TEST_F(ApiServer, CommandsAndEntitiesAtRunTime) {
+  EXPECT_DOUBLE_EQ(
+      result("command.call", {{"entity", "robot"}, {"command", "getCartMass"}})["result"]
+          .get<double>(),
+      1.0);
+  result("command.call", {{"entity", "robot"}, {"command", "setCartMass"}, {"args", {2.5}}});
+  EXPECT_DOUBLE_EQ(
+      result("command.call", {{"entity", "robot"}, {"command", "getCartMass"}})["result"]
+          .get<double>(),
+      2.5);
+
+  result("entity.create", {{"name", "k2"}, {"type", "FeedbackController"}});
+  EXPECT_EQ(result("entity.list").size(), 3u);
+  EXPECT_EQ(result("command.call", {{"entity", "robot"}, {"command", "getCartMass"}})["result"]
+                .get<double>(),
+            2.5)
+      << "the entities already there keep their state";
+  result("entity.delete", {{"name", "k2"}});
+  EXPECT_EQ(result("entity.list").size(), 2u);
+  expectAlive();
+}
+
+TEST_F(ApiServer, DeploymentExportAndLoadRoundTrip) {
+  const Json exported = result("deployment.export");
+  EXPECT_EQ(exported["name"], "pendulum");
+  result("signal.set", {{"signal", "controller.gain"}, {"value", {1.0, 2.0, 3.0, 4.0}}});
+  result("deployment.load", {{"descriptor", exported}});
+  EXPECT_EQ(result("signal.get", {{"signal", "controller.gain"}})["value"],
+            exported["set"]["controller.gain"]);
+  const Json again = result("deployment.export");
+  EXPECT_EQ(again["entities"].size(), exported["entities"].size());
+  EXPECT_EQ(again["plugs"], exported["plugs"]);
+  expectAlive();
+}
+
+TEST_F(ApiServer, BatchesAndNotifications) {
+  const std::string batch = R"([
+    {"jsonrpc": "2.0", "method": "runtime.info", "id": 1},
+    {"jsonrpc": "2.0", "method": "entity.list"},
+    {"jsonrpc": "2.0", "method": "nope", "id": "b"},
+    {"jsonrpc": "2.0", "method": "signal.get", "params": {"signal": "robot.state"}, "id": 3}])";
+  const HttpResponse r = rpc(port_, batch);
+  ASSERT_EQ(r.status, 200);
+  const Json replies = Json::parse(r.body);
+  ASSERT_EQ(replies.size(), 3u) << "no reply to the notification";
+  EXPECT_EQ(replies[0]["id"], 1);
+  EXPECT_EQ(replies[1]["id"], "b");
+  EXPECT_EQ(replies[1]["error"]["code"], -32601);
+  EXPECT_EQ(replies[2]["id"], 3);
+  const HttpResponse n = rpc(port_, R"({"jsonrpc": "2.0", "method": "runtime.info"})");
+  EXPECT_EQ(n.status, 204);
+  EXPECT_TRUE(n.body.empty());
+}
+
+}  // namespace
+}  // namespace sot::test

@@ -1,0 +1,109 @@
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <mutex>
+#include <string>
+#include <vector>
+
+// The remote API's method table (docs/protocol.md), independent of any transport: the server
+// hands it each JSON-RPC message of a client and sends back what it returns. Only the
+// framework's public API is used; nlohmann stays in this library's sources.
+
+namespace sot {
+class Factory;
+class LiveDeployment;
+class Runtime;
+class SignalWatch;
+}  // namespace sot
+
+namespace sot::api {
+
+/// The protocol's version, reported by runtime.info. The major number changes when a method
+/// or a result changes incompatibly.
+inline constexpr const char* kProtocolVersion = "1.0";
+
+struct ApiOptions {
+  /// Bound to a loopback address: reads need no token. Otherwise every call needs it.
+  bool loopback = true;
+  std::string token;
+  /// Deepest JSON nesting accepted in a message.
+  int maxDepth = 64;
+  /// Subscriptions: the highest rate a client may ask for (the loop rate is the other cap).
+  double maxRateHz = 1000.0;
+  std::size_t maxSubscriptionsPerClient = 16;
+  std::size_t maxSignalsPerSubscription = 256;
+  /// The write rate limit the transport applies per client (reported in its error).
+  double writesPerSecond = 200.0;
+  double writeBurst = 400.0;
+  /// Where relative paths of a deployment.load descriptor resolve.
+  std::string baseDir;
+};
+
+/// A WebSocket client's subscriptions: snapshots of their signals turned into signal.update
+/// notifications at each one's rate. Owned by the transport, one per connection.
+class Subscriptions {
+ public:
+  Subscriptions(Runtime& runtime, const ApiOptions& options);
+  Subscriptions(const Subscriptions&) = delete;
+  Subscriptions& operator=(const Subscriptions&) = delete;
+  /// Stops every watch.
+  ~Subscriptions();
+
+  /// A new subscription; throws sot::Error naming the signal at fault or the limit reached.
+  std::int64_t add(const std::vector<std::string>& signals, double rateHz);
+  bool remove(std::int64_t id);
+  std::size_t size() const;
+
+  /// Appends the notifications due at `nowNs` (steady clock) as JSON text: one per
+  /// subscription whose period has elapsed and whose signals have a newer tick.
+  void poll(std::int64_t nowNs, std::vector<std::string>& out);
+
+ private:
+  struct Entry;
+  Runtime& runtime_;
+  const ApiOptions& options_;
+  mutable std::mutex mutex_;
+  std::vector<std::unique_ptr<Entry>> entries_;
+  std::int64_t next_ = 1;
+};
+
+/// What the transport knows of the caller of one message.
+struct Client {
+  /// The token was given (HTTP header for this request; WebSocket query or `auth`).
+  bool authenticated = false;
+  /// The connection's subscriptions; null over HTTP (subscriptions need a WebSocket).
+  Subscriptions* subscriptions = nullptr;
+  /// Asked before each write method; false refuses it (rate limit). Null: no limit.
+  std::function<bool()> writeAllowed;
+};
+
+class Dispatcher {
+ public:
+  Dispatcher(Runtime& runtime, LiveDeployment& live, const Factory& factory, ApiOptions options);
+  ~Dispatcher();
+  Dispatcher(const Dispatcher&) = delete;
+  Dispatcher& operator=(const Dispatcher&) = delete;
+
+  /// One message: a request, a notification or a batch. Returns the reply text, empty when
+  /// none is due (notifications only). Never throws: every failure is a JSON-RPC error.
+  std::string handle(const std::string& text, Client& client);
+
+  /// Compares in time independent of where the strings differ.
+  bool tokenMatches(const std::string& token) const;
+  const ApiOptions& options() const { return options_; }
+  Runtime& runtime() { return runtime_; }
+
+ private:
+  struct Methods;
+  Runtime& runtime_;
+  ApiOptions options_;
+  std::unique_ptr<Methods> methods_;
+};
+
+/// The JSON nesting depth of `text` (arrays and objects, strings skipped), stopping early once
+/// it exceeds `limit`: a cheap check before a parser recurses into hostile input.
+int jsonDepth(const std::string& text, int limit);
+
+}  // namespace sot::api

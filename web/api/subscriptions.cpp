@@ -1,0 +1,108 @@
+// signal.subscribe: one Runtime watch per subscription, read by the server's streaming thread.
+#include <algorithm>
+#include <cmath>
+#include <sot/error.hpp>
+#include <sot/json.hpp>
+#include <sot/runtime.hpp>
+#include <sot/runtime_watch.hpp>
+
+#include "rpc.hpp"
+
+namespace sot::api {
+
+struct Subscriptions::Entry {
+  std::int64_t id = 0;
+  std::shared_ptr<const SignalWatch> watch;
+  std::int64_t periodNs = 0;
+  std::int64_t dueNs = 0;
+  std::int64_t lastTick = -1;
+  double loopPeriod = 0.0;
+  SignalSnapshot snapshot;
+};
+
+Subscriptions::Subscriptions(Runtime& runtime, const ApiOptions& options)
+    : runtime_(runtime), options_(options) {}
+
+Subscriptions::~Subscriptions() {
+  for (const auto& e : entries_) {
+    try {
+      runtime_.unwatch(e->watch);
+    } catch (const std::exception&) {
+      // The queue is full: the dropped handle is pruned by the next watch() or unwatch().
+    }
+  }
+}
+
+std::int64_t Subscriptions::add(const std::vector<std::string>& signals, double rateHz) {
+  if (signals.size() > options_.maxSignalsPerSubscription) {
+    throw Error(ErrorCode::InvalidArgument, "a subscription takes at most " +
+                                                std::to_string(options_.maxSignalsPerSubscription) +
+                                                " signals");
+  }
+  {
+    const std::lock_guard<std::mutex> lock(mutex_);
+    if (entries_.size() >= options_.maxSubscriptionsPerClient) {
+      throw Error(ErrorCode::Busy, "a client has at most " +
+                                       std::to_string(options_.maxSubscriptionsPerClient) +
+                                       " subscriptions");
+    }
+  }
+  auto e = std::make_unique<Entry>();
+  e->loopPeriod = runtime_.status().period;
+  // Up to the loop rate: faster would repeat ticks.
+  const double rate = std::min({rateHz, options_.maxRateHz, 1.0 / e->loopPeriod});
+  e->periodNs = static_cast<std::int64_t>(std::llround(1e9 / rate));
+  e->watch = runtime_.watch(signals);
+  const std::lock_guard<std::mutex> lock(mutex_);
+  e->id = next_++;
+  entries_.push_back(std::move(e));
+  return entries_.back()->id;
+}
+
+bool Subscriptions::remove(std::int64_t id) {
+  std::unique_ptr<Entry> gone;
+  {
+    const std::lock_guard<std::mutex> lock(mutex_);
+    const auto it = std::find_if(entries_.begin(), entries_.end(),
+                                 [id](const std::unique_ptr<Entry>& e) { return e->id == id; });
+    if (it == entries_.end()) return false;
+    gone = std::move(*it);
+    entries_.erase(it);
+  }
+  runtime_.unwatch(gone->watch);
+  return true;
+}
+
+std::size_t Subscriptions::size() const {
+  const std::lock_guard<std::mutex> lock(mutex_);
+  return entries_.size();
+}
+
+void Subscriptions::poll(std::int64_t nowNs, std::vector<std::string>& out) {
+  const std::lock_guard<std::mutex> lock(mutex_);
+  for (const auto& e : entries_) {
+    if (e->dueNs == 0) e->dueNs = nowNs;
+    if (nowNs < e->dueNs) continue;
+    // One period later; after a stall, start again from now instead of bursting.
+    e->dueNs = std::max(e->dueNs + e->periodNs, nowNs - e->periodNs);
+    if (e->watch->latestTick() == e->lastTick) continue;
+    e->watch->read(e->snapshot);
+    e->lastTick = e->snapshot.tick;
+    const std::int64_t tick = e->snapshot.tick - 1;  // the last tick computed
+    Json values = Json::object();
+    const auto& paths = e->watch->signals();
+    for (std::size_t i = 0; i < paths.size(); ++i) {
+      values[paths[i]] = e->snapshot.present[i] ? valueToJson(e->snapshot.values[i]) : Json();
+    }
+    const Json n = {{"jsonrpc", "2.0"},
+                    {"method", "signal.update"},
+                    {"params",
+                     {{"subscription", e->id},
+                      {"tick", tick},
+                      {"time", static_cast<double>(tick) * e->loopPeriod},
+                      {"values", std::move(values)}}}};
+    out.push_back(toText(n));
+  }
+}
+
+}  // namespace sot::api

@@ -1,0 +1,52 @@
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+// The server's checks on what a client sends, kept apart from the transport so that they are
+// tested directly: which Host and Origin headers are the server's own, the token of a request,
+// and which file of the dashboard a path names.
+
+namespace sot::web {
+
+/// The names the server answers to: the bind address and, bound to loopback, "localhost",
+/// "127.0.0.1" and "[::1]"; each with the port. Extra names (a reverse proxy's) may be added.
+struct Origins {
+  std::vector<std::string> hosts;           ///< "host:port"
+  std::vector<std::string> allowedOrigins;  ///< besides http://HOST for each host above
+
+  static Origins forServer(const std::string& bind, int port, bool loopback,
+                           const std::vector<std::string>& extraOrigins);
+  /// A Host header (case-insensitive name, port required).
+  bool hostAllowed(const std::string& host) const;
+  /// An Origin header; empty (a client that is not a browser) is allowed.
+  bool originAllowed(const std::string& origin) const;
+};
+
+/// "Authorization: Bearer T" -> T; empty when absent or of another scheme.
+std::string bearerToken(const std::string& authorization);
+/// The value of `name` in a query string ("a=1&token=T"), percent-decoded.
+std::optional<std::string> queryValue(const std::string& query, const std::string& name);
+/// Percent-decoding (RFC 3986: '+' stays '+'); nullopt on a malformed escape or an encoded NUL.
+std::optional<std::string> percentDecode(const std::string& text);
+
+/// The file a GET path names inside `root`: "/" is index.html; nullopt when the path leaves
+/// the root (".." segments, encoded or not), names a hidden file, or holds a backslash or NUL.
+std::optional<std::string> staticFilePath(const std::string& root, const std::string& path);
+/// The Content-Type of a file by its extension (application/octet-stream when unknown).
+const char* contentType(const std::string& file);
+
+/// Writes allowed per client: a token bucket of `burst` writes refilled at `rate` per second.
+class WriteBudget {
+ public:
+  WriteBudget(double rate, double burst) : rate_(rate), burst_(burst), tokens_(burst) {}
+  bool take(std::int64_t nowNs);
+
+ private:
+  double rate_, burst_, tokens_;
+  std::int64_t lastNs_ = 0;
+};
+
+}  // namespace sot::web

@@ -1,0 +1,408 @@
+// The only translation unit that includes websocketpp (it costs ~20 s and 1.5 GB to compile).
+// One thread runs Boost.Asio: it accepts, answers, and streams subscriptions from a timer, so
+// connection state needs no lock. The control loop is reached only through the dispatcher
+// (requests between ticks, watches for streams).
+#include "server.hpp"
+
+#include <sys/stat.h>
+#include <api.hpp>
+#include <atomic>
+#include <chrono>
+#include <fstream>
+#include <map>
+#include <sot/error.hpp>
+#include <sot/runtime.hpp>
+#include <sstream>
+#include <thread>
+#include <websocketpp/config/asio_no_tls.hpp>
+#include <websocketpp/server.hpp>
+
+#include "http_rules.hpp"
+
+namespace sot::web {
+
+namespace {
+
+using WsServer = websocketpp::server<websocketpp::config::asio>;
+using Hdl = websocketpp::connection_hdl;
+using Status = websocketpp::http::status_code::value;
+
+std::int64_t nowNs() {
+  return std::chrono::duration_cast<std::chrono::nanoseconds>(
+             std::chrono::steady_clock::now().time_since_epoch())
+      .count();
+}
+
+bool isLoopback(const std::string& bind) {
+  return bind == "127.0.0.1" || bind == "::1" || bind == "localhost" || bind.rfind("127.", 0) == 0;
+}
+
+std::string jsonMessage(const std::string& message) {
+  std::string out = "{\"error\": \"";
+  for (const char c : message) {
+    if (c == '"' || c == '\\') out += '\\';
+    out += (static_cast<unsigned char>(c) < 0x20) ? ' ' : c;
+  }
+  return out + "\"}";
+}
+
+/// One WebSocket client.
+struct Peer {
+  api::Client client;
+  std::unique_ptr<api::Subscriptions> subscriptions;
+  WriteBudget budget{200.0, 400.0};
+  std::map<std::int64_t, std::string> pending;  ///< the newest update per subscription, unsent
+  std::int64_t fullSinceNs = 0;
+  bool dropping = false;  ///< disconnected for being stuck: no more work for it
+};
+
+}  // namespace
+
+struct Server::Impl {
+  api::Dispatcher& dispatcher;
+  ServerOptions options;
+  bool loopback;
+  Origins origins;
+  WsServer ws;
+  std::thread thread;
+  int port = 0;
+  std::map<Hdl, std::shared_ptr<Peer>, std::owner_less<Hdl>> peers;
+  WsServer::timer_ptr timer;
+  std::atomic<bool> running{false};
+  std::vector<std::string> updates;  ///< scratch for the streaming timer
+  // Counters: written on the server's thread, read by stats().
+  std::atomic<std::uint64_t> messagesSent{0}, bytesSent{0}, dropped{0}, stuck{0}, refused{0};
+  std::atomic<std::uint64_t> clientCount{0};
+
+  Impl(api::Dispatcher& d, ServerOptions o)
+      : dispatcher(d), options(std::move(o)), loopback(isLoopback(options.bind)) {}
+
+  void setUp();
+  bool validate(const Hdl& hdl);
+  void onOpen(const Hdl& hdl);
+  void onClose(const Hdl& hdl);
+  void onMessage(const Hdl& hdl, const WsServer::message_ptr& msg);
+  void onHttp(const Hdl& hdl);
+  void serveRpc(const WsServer::connection_ptr& con);
+  void serveFile(const WsServer::connection_ptr& con, const std::string& path);
+  void serveHealth(const WsServer::connection_ptr& con);
+  void scheduleStream();
+  void stream();
+  void flush(const Hdl& hdl, Peer& peer, std::int64_t now);
+  void send(const Hdl& hdl, const std::string& text);
+  bool refuse(const WsServer::connection_ptr& con, Status status, const std::string& message);
+};
+
+void Server::Impl::setUp() {
+  ws.clear_access_channels(websocketpp::log::alevel::all);
+  ws.clear_error_channels(websocketpp::log::elevel::all);
+  ws.init_asio();
+  ws.set_reuse_addr(true);
+  ws.set_max_message_size(options.maxMessageBytes);
+  ws.set_max_http_body_size(options.maxMessageBytes);
+  ws.set_validate_handler([this](const Hdl& h) { return validate(h); });
+  ws.set_open_handler([this](const Hdl& h) { onOpen(h); });
+  ws.set_close_handler([this](const Hdl& h) { onClose(h); });
+  ws.set_fail_handler([](const Hdl&) {});
+  ws.set_message_handler([this](const Hdl& h, const WsServer::message_ptr& m) { onMessage(h, m); });
+  ws.set_http_handler([this](const Hdl& h) { onHttp(h); });
+}
+
+bool Server::Impl::refuse(const WsServer::connection_ptr& con, Status status,
+                          const std::string& message) {
+  ++refused;
+  con->set_status(status);
+  con->append_header("Content-Type", "application/json");
+  con->set_body(jsonMessage(message));
+  return false;
+}
+
+bool Server::Impl::validate(const Hdl& hdl) {
+  const auto con = ws.get_con_from_hdl(hdl);
+  if (!origins.hostAllowed(con->get_request_header("Host"))) {
+    return refuse(con, websocketpp::http::status_code::forbidden,
+                  "Host header is not this server's");
+  }
+  if (!origins.originAllowed(con->get_request_header("Origin"))) {
+    return refuse(con, websocketpp::http::status_code::forbidden,
+                  "Origin " + con->get_request_header("Origin") + " is not allowed");
+  }
+  const std::string resource = con->get_resource();
+  if (resource.substr(0, resource.find('?')) != "/api") {
+    return refuse(con, websocketpp::http::status_code::not_found, "WebSocket endpoint is /api");
+  }
+  if (peers.size() >= options.maxConnections) {
+    return refuse(con, websocketpp::http::status_code::service_unavailable,
+                  "too many clients (at most " + std::to_string(options.maxConnections) + ")");
+  }
+  const std::size_t q = resource.find('?');
+  bool authenticated = false;
+  if (q != std::string::npos) {
+    if (const auto token = queryValue(resource.substr(q + 1), "token")) {
+      if (!dispatcher.tokenMatches(*token)) {
+        return refuse(con, websocketpp::http::status_code::unauthorized, "wrong token");
+      }
+      authenticated = true;
+    }
+  }
+  auto peer = std::make_shared<Peer>();
+  peer->client.authenticated = authenticated;
+  peers[hdl] = peer;
+  return true;
+}
+
+void Server::Impl::onOpen(const Hdl& hdl) {
+  const auto it = peers.find(hdl);
+  if (it == peers.end()) return;
+  Peer& peer = *it->second;
+  peer.subscriptions =
+      std::make_unique<api::Subscriptions>(dispatcher.runtime(), dispatcher.options());
+  peer.client.subscriptions = peer.subscriptions.get();
+  const api::ApiOptions& o = dispatcher.options();
+  peer.budget = WriteBudget(o.writesPerSecond, o.writeBurst);
+  Peer* raw = &peer;
+  peer.client.writeAllowed = [raw] { return raw->budget.take(nowNs()); };
+  clientCount = peers.size();
+}
+
+void Server::Impl::onClose(const Hdl& hdl) {
+  peers.erase(hdl);  // the subscriptions' watches stop here
+  clientCount = peers.size();
+}
+
+void Server::Impl::onMessage(const Hdl& hdl, const WsServer::message_ptr& msg) {
+  const auto it = peers.find(hdl);
+  if (it == peers.end()) return;
+  const std::shared_ptr<Peer> peer = it->second;
+  if (msg->get_opcode() != websocketpp::frame::opcode::text) {
+    send(
+        hdl,
+        R"({"jsonrpc": "2.0", "error": {"code": -32600, "message": "binary frames are not JSON-RPC: send text"}, "id": null})");
+    return;
+  }
+  const std::string reply = dispatcher.handle(msg->get_payload(), peer->client);
+  if (!reply.empty()) send(hdl, reply);
+}
+
+void Server::Impl::send(const Hdl& hdl, const std::string& text) {
+  websocketpp::lib::error_code ec;
+  ws.send(hdl, text, websocketpp::frame::opcode::text, ec);
+  if (ec) return;
+  ++messagesSent;
+  bytesSent += text.size();
+}
+
+void Server::Impl::onHttp(const Hdl& hdl) {
+  const auto con = ws.get_con_from_hdl(hdl);
+  con->append_header("X-Content-Type-Options", "nosniff");
+  if (!origins.hostAllowed(con->get_request_header("Host"))) {
+    refuse(con, websocketpp::http::status_code::forbidden, "Host header is not this server's");
+    return;
+  }
+  const std::string method = con->get_request().get_method();
+  const std::string resource = con->get_resource();
+  const std::string path = resource.substr(0, resource.find('?'));
+  if (path == "/rpc") {
+    if (method != "POST") {
+      refuse(con, websocketpp::http::status_code::method_not_allowed, "POST JSON-RPC to /rpc");
+      return;
+    }
+    serveRpc(con);
+    return;
+  }
+  if (method != "GET" && method != "HEAD") {
+    refuse(con, websocketpp::http::status_code::method_not_allowed, method + " " + path);
+    return;
+  }
+  if (path == "/health") {
+    serveHealth(con);
+    return;
+  }
+  serveFile(con, resource);
+}
+
+void Server::Impl::serveRpc(const WsServer::connection_ptr& con) {
+  if (!origins.originAllowed(con->get_request_header("Origin"))) {
+    refuse(con, websocketpp::http::status_code::forbidden,
+           "Origin " + con->get_request_header("Origin") + " is not allowed");
+    return;
+  }
+  const std::string type = con->get_request_header("Content-Type");
+  if (type.rfind("application/json", 0) != 0) {
+    refuse(con, websocketpp::http::status_code::unsupported_media_type,
+           "Content-Type must be application/json");
+    return;
+  }
+  api::Client client;
+  const std::string token = bearerToken(con->get_request_header("Authorization"));
+  if (!token.empty() && !dispatcher.tokenMatches(token)) {
+    refuse(con, websocketpp::http::status_code::unauthorized, "wrong token");
+    return;
+  }
+  client.authenticated = !token.empty();
+  const std::string reply = dispatcher.handle(con->get_request_body(), client);
+  if (reply.empty()) {
+    con->set_status(websocketpp::http::status_code::no_content);
+    return;
+  }
+  con->set_status(websocketpp::http::status_code::ok);
+  con->append_header("Content-Type", "application/json");
+  con->append_header("Cache-Control", "no-store");
+  con->set_body(reply);
+}
+
+void Server::Impl::serveHealth(const WsServer::connection_ptr& con) {
+  const RuntimeStatus st = dispatcher.runtime().status();
+  std::ostringstream body;
+  body << "{\"status\": \"" << (st.faulted ? "faulted" : "ok") << "\", \"state\": \""
+       << runStateName(st.state) << "\", \"tick\": " << st.tick
+       << ", \"clients\": " << clientCount.load() << "}";
+  con->set_status(websocketpp::http::status_code::ok);
+  con->append_header("Content-Type", "application/json");
+  con->append_header("Cache-Control", "no-store");
+  con->set_body(body.str());
+}
+
+void Server::Impl::serveFile(const WsServer::connection_ptr& con, const std::string& resource) {
+  const auto file =
+      options.staticDir.empty() ? std::nullopt : staticFilePath(options.staticDir, resource);
+  struct stat info {};
+  if (!file || ::stat(file->c_str(), &info) != 0 || !S_ISREG(info.st_mode)) {
+    con->set_status(websocketpp::http::status_code::not_found);
+    con->append_header("Content-Type", "application/json");
+    con->set_body(jsonMessage("no such file: " + resource.substr(0, 200)));
+    return;
+  }
+  const std::string etag = "\"" + std::to_string(info.st_size) + "-" +
+                           std::to_string(static_cast<long long>(info.st_mtime)) + "\"";
+  con->append_header("ETag", etag);
+  con->append_header("Cache-Control", "no-cache");  // revalidate: cheap with the ETag
+  if (con->get_request_header("If-None-Match") == etag) {
+    con->set_status(websocketpp::http::status_code::not_modified);
+    return;
+  }
+  std::ifstream in(*file, std::ios::binary);
+  std::ostringstream content;
+  content << in.rdbuf();
+  con->set_status(websocketpp::http::status_code::ok);
+  con->append_header("Content-Type", contentType(*file));
+  con->set_body(content.str());
+}
+
+void Server::Impl::scheduleStream() {
+  const auto ms = static_cast<long>(std::max(1.0, options.streamTickSeconds * 1e3));
+  timer = ws.set_timer(ms, [this](const websocketpp::lib::error_code& ec) {
+    if (ec || !running) return;
+    stream();
+    scheduleStream();
+  });
+}
+
+void Server::Impl::stream() {
+  const std::int64_t now = nowNs();
+  for (auto& [hdl, peer] : peers) {
+    if (!peer->subscriptions || peer->dropping) continue;
+    updates.clear();
+    peer->subscriptions->poll(now, updates);
+    for (std::string& u : updates) {
+      // The subscription id is the first number after "subscription": keep the newest.
+      const std::size_t at = u.find("\"subscription\":");
+      const std::int64_t id = at == std::string::npos ? 0 : std::atoll(u.c_str() + at + 15);
+      auto& slot = peer->pending[id];
+      if (!slot.empty()) ++dropped;
+      slot = std::move(u);
+    }
+    flush(hdl, *peer, now);
+  }
+}
+
+void Server::Impl::flush(const Hdl& hdl, Peer& peer, std::int64_t now) {
+  if (peer.pending.empty()) return;
+  websocketpp::lib::error_code ec;
+  const auto con = ws.get_con_from_hdl(hdl, ec);
+  if (ec) return;
+  if (con->get_buffered_amount() > options.sendBufferBytes) {
+    if (peer.fullSinceNs == 0) peer.fullSinceNs = now;
+    if (static_cast<double>(now - peer.fullSinceNs) * 1e-9 > options.stuckSeconds) {
+      // A close frame would queue behind the full buffer: drop the connection at once.
+      ++stuck;
+      peer.pending.clear();
+      peer.dropping = true;
+      con->terminate(websocketpp::error::make_error_code(websocketpp::error::general));
+    }
+    return;
+  }
+  peer.fullSinceNs = 0;
+  for (auto& [id, text] : peer.pending) send(hdl, text);
+  peer.pending.clear();
+}
+
+Server::Server(api::Dispatcher& dispatcher, ServerOptions options)
+    : impl_(std::make_unique<Impl>(dispatcher, std::move(options))) {}
+
+Server::~Server() { stop(); }
+
+void Server::start() {
+  Impl& s = *impl_;
+  s.setUp();
+  boost::system::error_code aec;
+  const auto address = boost::asio::ip::make_address(s.options.bind, aec);
+  if (aec) {
+    throw Error(ErrorCode::InvalidArgument, "--bind " + s.options.bind + ": " + aec.message());
+  }
+  websocketpp::lib::error_code ec;
+  s.ws.listen(boost::asio::ip::tcp::endpoint(address, static_cast<unsigned short>(s.options.port)),
+              ec);
+  if (ec) {
+    throw Error(ErrorCode::InvalidArgument, "cannot listen on " + s.options.bind + ":" +
+                                                std::to_string(s.options.port) + ": " +
+                                                ec.message());
+  }
+  s.port = s.ws.get_local_endpoint(aec).port();
+  s.origins = Origins::forServer(s.options.bind, s.port, s.loopback, s.options.allowedOrigins);
+  s.ws.start_accept(ec);
+  s.running = true;
+  s.scheduleStream();
+  s.thread = std::thread([&s] { s.ws.run(); });
+}
+
+void Server::stop() {
+  Impl& s = *impl_;
+  if (!s.running.exchange(false)) return;
+  boost::asio::post(s.ws.get_io_service(), [&s] {
+    websocketpp::lib::error_code ec;
+    s.ws.stop_listening(ec);
+    if (s.timer) s.timer->cancel();
+    for (auto& [hdl, peer] : s.peers) {
+      s.ws.close(hdl, websocketpp::close::status::going_away, "server stopping", ec);
+    }
+  });
+  // Give the closes a moment, then end the loop whatever the clients do.
+  for (int i = 0; i < 100 && !s.peers.empty(); ++i) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+  s.ws.stop();
+  if (s.thread.joinable()) s.thread.join();
+  s.peers.clear();
+}
+
+int Server::port() const { return impl_->port; }
+
+std::string Server::url() const {
+  const std::string& b = impl_->options.bind;
+  const std::string host = b.find(':') != std::string::npos ? "[" + b + "]" : b;
+  return "http://" + host + ":" + std::to_string(impl_->port) + "/";
+}
+
+ServerStats Server::stats() const {
+  ServerStats st;
+  st.clients = impl_->clientCount;
+  st.messagesSent = impl_->messagesSent;
+  st.bytesSent = impl_->bytesSent;
+  st.updatesDropped = impl_->dropped;
+  st.disconnectedStuck = impl_->stuck;
+  st.refused = impl_->refused;
+  return st;
+}
+
+}  // namespace sot::web
