@@ -9,7 +9,7 @@ CTEST_ARGS ?=
 # Debian 12 packages the build and the tests need.
 PACKAGES := cmake g++ ninja-build make libeigen3-dev libboost-dev libboost-system-dev \
   nlohmann-json3-dev libwebsocketpp-dev liburdfdom-dev liburdfdom-headers-dev libsimbody-dev \
-  libgtest-dev libgmock-dev libbenchmark-dev liborocos-kdl-dev graphviz clang-format clang-tidy
+  libgtest-dev libgmock-dev libbenchmark-dev liborocos-kdl-dev graphviz clang-format clang-tidy python3
 
 SUDO := $(shell [ "$$(id -u)" = 0 ] || echo sudo)
 GENERATOR := $(shell command -v ninja >/dev/null 2>&1 && echo "-G Ninja")
@@ -41,12 +41,14 @@ configure: deps
 build: configure
 	cmake --build $(BUILD_DIR) -j $(JOBS)
 
-# The whole-body humanoid demo in real time, printing how well each task is met.
+# The whole-body humanoid demo in real time, printing how well each task is met, with the API
+# and the dashboard on http://127.0.0.1:$(PORT)/.
 DEPLOYMENT ?= deploy/humanoid.json
 PRINT ?= right_hand.errorNorm,gaze.errorNorm,com.errorNorm,sot.residuals
+PORT ?= 8080
 run: build
 	$(BUILD_DIR)/bin/sot check $(DEPLOYMENT)
-	$(BUILD_DIR)/bin/sot run $(DEPLOYMENT) --print $(PRINT)
+	$(BUILD_DIR)/bin/sot run $(DEPLOYMENT) --print $(PRINT) --port $(PORT)
 
 test: build
 	cd $(BUILD_DIR) && ctest --output-on-failure -j $(JOBS) $(CTEST_ARGS)

@@ -18,3 +18,9 @@ sot_add_test(cli_call_test SOURCES cli_call_test.cpp process.cpp LINK Boost::hea
 target_compile_definitions(cli_call_test PRIVATE SOT_CLI="$<TARGET_FILE:sot>"
                                                  SOT_TEST_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(cli_call_test sot)
+
+# The Python client (web/python) and the examples of docs/examples, against real servers.
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+add_test(NAME python_client COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/python_client_test.py
+         $<TARGET_FILE:sot> ${PROJECT_SOURCE_DIR})
+set_tests_properties(python_client PROPERTIES TIMEOUT 180)
