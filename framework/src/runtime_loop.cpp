@@ -90,7 +90,9 @@ void Runtime::computeTick(bool wall, bool cpu) noexcept {
   ++tick_;
   stats_.tickComputed();
   if (stepsLeft_ > 0) --stepsLeft_;
-  if (!watches_.empty()) publishWatches();
+  if (watches_.empty()) return;
+  publishWatches();
+  if (wall) stats_.recordPublish(elapsed(w1, nowNs(CLOCK_MONOTONIC)));
 }
 
 void Runtime::latchFault() noexcept {

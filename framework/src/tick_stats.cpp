@@ -82,6 +82,7 @@ TickStatsSummary TickStats::summary() const noexcept {
   s.rejected = rejected_.load(std::memory_order_relaxed);
   s.cpu = summarise(cpu_);
   s.wall = summarise(wall_);
+  s.publish = summarise(publish_);
   return s;
 }
 

@@ -54,3 +54,14 @@ add_dependencies(sot-bench-tick sot_dynamics sot_device sot_features sot_tasks s
                  sot_operators)
 add_test(NAME bench_tick_smoke COMMAND sot-bench-tick --benchmark_min_time=0.01)
 set_tests_properties(bench_tick_smoke PROPERTIES TIMEOUT 120)
+
+# The API server under load (20 clients x 50 signals at 50 Hz) against the idle loop, in real
+# time (README.md). The smoke test runs each scenario for half a second.
+add_executable(sot-bench-api bench_api.cpp ../web/http_client.cpp ../web/ws_client.cpp)
+target_link_libraries(sot-bench-api PRIVATE sot_server Boost::headers websocketpp::websocketpp
+                                            benchmark::benchmark sot_warnings)
+target_compile_definitions(sot-bench-api PRIVATE SOT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_dependencies(sot-bench-api sot_dynamics sot_device sot_features sot_tasks sot_solver
+                 sot_operators)
+add_test(NAME bench_api_smoke COMMAND sot-bench-api --api_seconds=0.5)
+set_tests_properties(bench_api_smoke PROPERTIES TIMEOUT 120)

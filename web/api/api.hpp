@@ -41,11 +41,27 @@ struct ApiOptions {
   std::string baseDir;
 };
 
+/// Runtime watches shared by every subscription to the same signals, in the same order: the
+/// loop copies each set of values once per tick however many clients stream it.
+class WatchPool {
+ public:
+  explicit WatchPool(Runtime& runtime) : runtime_(runtime) {}
+  /// A watch of `signals`, shared; the last holder to let go stops it. Throws what
+  /// Runtime::watch throws.
+  std::shared_ptr<const SignalWatch> acquire(const std::vector<std::string>& signals);
+
+ private:
+  struct Shared;
+  Runtime& runtime_;
+  std::mutex mutex_;
+  std::vector<std::pair<std::vector<std::string>, std::weak_ptr<Shared>>> entries_;
+};
+
 /// A WebSocket client's subscriptions: snapshots of their signals turned into signal.update
 /// notifications at each one's rate. Owned by the transport, one per connection.
 class Subscriptions {
  public:
-  Subscriptions(Runtime& runtime, const ApiOptions& options);
+  Subscriptions(Runtime& runtime, const ApiOptions& options, WatchPool& pool);
   Subscriptions(const Subscriptions&) = delete;
   Subscriptions& operator=(const Subscriptions&) = delete;
   /// Stops every watch.
@@ -64,6 +80,7 @@ class Subscriptions {
   struct Entry;
   Runtime& runtime_;
   const ApiOptions& options_;
+  WatchPool& pool_;
   mutable std::mutex mutex_;
   std::vector<std::unique_ptr<Entry>> entries_;
   std::int64_t next_ = 1;
@@ -94,11 +111,14 @@ class Dispatcher {
   bool tokenMatches(const std::string& token) const;
   const ApiOptions& options() const { return options_; }
   Runtime& runtime() { return runtime_; }
+  /// A new client's (empty) subscriptions, sharing this dispatcher's watches.
+  std::unique_ptr<Subscriptions> newSubscriptions();
 
  private:
   struct Methods;
   Runtime& runtime_;
   ApiOptions options_;
+  WatchPool watches_;
   std::unique_ptr<Methods> methods_;
 };
 

@@ -135,11 +135,18 @@ struct Dispatcher::Methods {
 
 Dispatcher::Dispatcher(Runtime& runtime, LiveDeployment& live, const Factory& factory,
                        ApiOptions options)
-    : runtime_(runtime), options_(std::move(options)), methods_(std::make_unique<Methods>()) {
+    : runtime_(runtime),
+      options_(std::move(options)),
+      watches_(runtime),
+      methods_(std::make_unique<Methods>()) {
   methods_->table = makeMethods(runtime_, live, factory, options_, *this);
 }
 
 Dispatcher::~Dispatcher() = default;
+
+std::unique_ptr<Subscriptions> Dispatcher::newSubscriptions() {
+  return std::make_unique<Subscriptions>(runtime_, options_, watches_);
+}
 
 bool Dispatcher::tokenMatches(const std::string& token) const {
   const std::string& want = options_.token;

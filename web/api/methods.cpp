@@ -35,9 +35,10 @@ Json runtimeInfo(Runtime& rt) {
 
 Json runtimeStats(Runtime& rt) {
   const rt::TickStatsSummary s = rt.stats();
-  return {{"ticks", s.ticks},          {"overruns", s.overruns}, {"skipped", s.skipped},
-          {"requests", s.requests},    {"rejected", s.rejected}, {"compute_us", durations(s.wall)},
-          {"cpu_us", durations(s.cpu)}};
+  return {{"ticks", s.ticks},           {"overruns", s.overruns},
+          {"skipped", s.skipped},       {"requests", s.requests},
+          {"rejected", s.rejected},     {"compute_us", durations(s.wall)},
+          {"cpu_us", durations(s.cpu)}, {"publish_us", durations(s.publish)}};
 }
 
 Json start(Runtime& rt) {

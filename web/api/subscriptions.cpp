@@ -10,9 +10,39 @@
 
 namespace sot::api {
 
+/// Holds a runtime watch; stops it when the last subscription using it goes.
+struct WatchPool::Shared {
+  Shared(Runtime& rt, std::shared_ptr<const SignalWatch> w) : runtime(rt), watch(std::move(w)) {}
+  Shared(const Shared&) = delete;
+  Shared& operator=(const Shared&) = delete;
+  ~Shared() {
+    try {
+      runtime.unwatch(watch);
+    } catch (const std::exception&) {
+      // The queue is full: the dropped handle is pruned by the next watch() or unwatch().
+    }
+  }
+  Runtime& runtime;
+  std::shared_ptr<const SignalWatch> watch;
+};
+
+std::shared_ptr<const SignalWatch> WatchPool::acquire(const std::vector<std::string>& signals) {
+  const std::lock_guard<std::mutex> lock(mutex_);
+  entries_.erase(std::remove_if(entries_.begin(), entries_.end(),
+                                [](const auto& e) { return e.second.expired(); }),
+                 entries_.end());
+  for (const auto& [names, weak] : entries_) {
+    if (names != signals) continue;
+    if (auto shared = weak.lock()) return {shared, shared->watch.get()};
+  }
+  auto shared = std::make_shared<Shared>(runtime_, runtime_.watch(signals));
+  entries_.emplace_back(signals, shared);
+  return {shared, shared->watch.get()};
+}
+
 struct Subscriptions::Entry {
   std::int64_t id = 0;
-  std::shared_ptr<const SignalWatch> watch;
+  std::shared_ptr<const SignalWatch> watch;  ///< aliases the pool's holder
   std::int64_t periodNs = 0;
   std::int64_t dueNs = 0;
   std::int64_t lastTick = -1;
@@ -20,18 +50,10 @@ struct Subscriptions::Entry {
   SignalSnapshot snapshot;
 };
 
-Subscriptions::Subscriptions(Runtime& runtime, const ApiOptions& options)
-    : runtime_(runtime), options_(options) {}
+Subscriptions::Subscriptions(Runtime& runtime, const ApiOptions& options, WatchPool& pool)
+    : runtime_(runtime), options_(options), pool_(pool) {}
 
-Subscriptions::~Subscriptions() {
-  for (const auto& e : entries_) {
-    try {
-      runtime_.unwatch(e->watch);
-    } catch (const std::exception&) {
-      // The queue is full: the dropped handle is pruned by the next watch() or unwatch().
-    }
-  }
-}
+Subscriptions::~Subscriptions() = default;
 
 std::int64_t Subscriptions::add(const std::vector<std::string>& signals, double rateHz) {
   if (signals.size() > options_.maxSignalsPerSubscription) {
@@ -52,7 +74,7 @@ std::int64_t Subscriptions::add(const std::vector<std::string>& signals, double 
   // Up to the loop rate: faster would repeat ticks.
   const double rate = std::min({rateHz, options_.maxRateHz, 1.0 / e->loopPeriod});
   e->periodNs = static_cast<std::int64_t>(std::llround(1e9 / rate));
-  e->watch = runtime_.watch(signals);
+  e->watch = pool_.acquire(signals);
   const std::lock_guard<std::mutex> lock(mutex_);
   e->id = next_++;
   entries_.push_back(std::move(e));
@@ -60,16 +82,13 @@ std::int64_t Subscriptions::add(const std::vector<std::string>& signals, double 
 }
 
 bool Subscriptions::remove(std::int64_t id) {
-  std::unique_ptr<Entry> gone;
-  {
-    const std::lock_guard<std::mutex> lock(mutex_);
-    const auto it = std::find_if(entries_.begin(), entries_.end(),
-                                 [id](const std::unique_ptr<Entry>& e) { return e->id == id; });
-    if (it == entries_.end()) return false;
-    gone = std::move(*it);
-    entries_.erase(it);
-  }
-  runtime_.unwatch(gone->watch);
+  std::unique_ptr<Entry> gone;  // released after the lock: the last holder stops the watch
+  const std::lock_guard<std::mutex> lock(mutex_);
+  const auto it = std::find_if(entries_.begin(), entries_.end(),
+                               [id](const std::unique_ptr<Entry>& e) { return e->id == id; });
+  if (it == entries_.end()) return false;
+  gone = std::move(*it);
+  entries_.erase(it);
   return true;
 }
 

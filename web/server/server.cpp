@@ -155,8 +155,7 @@ void Server::Impl::onOpen(const Hdl& hdl) {
   const auto it = peers.find(hdl);
   if (it == peers.end()) return;
   Peer& peer = *it->second;
-  peer.subscriptions =
-      std::make_unique<api::Subscriptions>(dispatcher.runtime(), dispatcher.options());
+  peer.subscriptions = dispatcher.newSubscriptions();
   peer.client.subscriptions = peer.subscriptions.get();
   const api::ApiOptions& o = dispatcher.options();
   peer.budget = WriteBudget(o.writesPerSecond, o.writeBurst);

@@ -59,6 +59,8 @@ struct TickStatsSummary {
   std::uint64_t rejected = 0;  ///< requests refused because the queue was full
   DurationSummary cpu;         ///< thread CPU time per tick (CLOCK_THREAD_CPUTIME_ID)
   DurationSummary wall;        ///< wall time per tick (CLOCK_MONOTONIC)
+  /// Wall time the loop spends after a tick publishing watches (streams), when there are any.
+  DurationSummary publish;
 };
 
 /// Counters of a Runtime. Written by the thread that runs the graph (one at a time), except
@@ -68,6 +70,7 @@ class TickStats {
   void tickComputed() noexcept { bump(ticks_, 1); }
   void recordCpu(std::uint64_t ns) noexcept { cpu_.record(ns); }
   void recordWall(std::uint64_t ns) noexcept { wall_.record(ns); }
+  void recordPublish(std::uint64_t ns) noexcept { publish_.record(ns); }
   void overrun(std::uint64_t skippedPeriods) noexcept {
     bump(overruns_, 1);
     bump(skipped_, skippedPeriods);
@@ -88,6 +91,7 @@ class TickStats {
 
   DurationHistogram cpu_;
   DurationHistogram wall_;
+  DurationHistogram publish_;
   std::atomic<std::uint64_t> ticks_{0};
   std::atomic<std::uint64_t> overruns_{0};
   std::atomic<std::uint64_t> skipped_{0};
