@@ -17,6 +17,7 @@ TEST_F(ApiServer, EveryErrorCodeNamesWhatIsAtFault) {
     EXPECT_EQ(errorCode(r), expected) << method << " " << params.dump() << ": " << r.dump();
     const std::string message = r["error"].value("message", "");
     EXPECT_NE(message.find(mention), std::string::npos) << message;
+    expectStillTicking(method + " " + params.dump());
   };
   code("nope.method", Json::object(), kToken, -32601, "nope.method");
   code("signal.set", {{"signal", "controller.gain"}, {"value", {0, 0, 0, 0}}}, "", -32001,
@@ -80,6 +81,7 @@ TEST_F(ApiServer, MalformedMessagesGetJsonRpcErrors) {
     const Json reply = Json::parse(r.body, nullptr, false);
     const Json& one = reply.is_array() ? reply[0] : reply;
     EXPECT_EQ(one["error"]["code"], expected) << body << " -> " << r.body;
+    expectStillTicking(body.substr(0, 80));
   }
   expectAlive();
 }
@@ -140,6 +142,13 @@ TEST_F(ApiServer, WebSocketSecurity) {
     WsClient elsewhere(port_, "/other");
     EXPECT_EQ(elsewhere.handshakeStatus(), 404);
   }
+  // A page elsewhere resolving to this machine (DNS rebinding) still sends its own Host.
+  const HttpResponse rebound =
+      rawHttp(port_,
+              "GET /api HTTP/1.1\r\nHost: evil.example:80\r\nUpgrade: websocket\r\nConnection: "
+              "Upgrade\r\nSec-WebSocket-Key: dGhlIHNhbXBsZSBub25jZQ==\r\nSec-WebSocket-Version: "
+              "13\r\n\r\n");
+  EXPECT_EQ(rebound.status, 403);
   WsClient reader(port_, "/api", {{"Origin", origin}});
   ASSERT_TRUE(reader.connected());
   reader.send(

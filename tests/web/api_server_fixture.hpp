@@ -76,6 +76,16 @@ class ApiServer : public ::testing::Test {
     EXPECT_EQ(http(port_, "GET", "/health").status, 200) << "the server stopped answering";
   }
 
+  /// The same, without the fixed wait: the tick counter must move within 200 ms.
+  void expectStillTicking(const std::string& after) {
+    const std::int64_t before = runtime_->status().tick;
+    for (int i = 0; i < 40 && runtime_->status().tick == before; ++i) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    }
+    EXPECT_GT(runtime_->status().tick, before) << "the loop stopped after " << after;
+    EXPECT_FALSE(runtime_->status().faulted) << after << ": " << runtime_->status().fault.data();
+  }
+
   Factory factory_;
   PluginLoader plugins_{factory_};
   DeploymentLoader loader_{factory_, plugins_, DeploymentOptions{SOT_TEST_SOURCE_DIR}};

@@ -37,13 +37,6 @@ TEST_F(ApiServer, FiftyHertzSubscriptionsDeliverFiftyPerSecondFromOneTickEach) {
       last = p["tick"];
       EXPECT_NEAR(p["time"].get<double>(), 0.001 * static_cast<double>(last), 1e-9);
       ASSERT_EQ(p["values"]["robot.state"].size(), 4u);
-      // force = -gain . state, both from the same tick.
-      const Json gain = Json::parse(
-          R"([-5.351681957186544, -69.72168195718655, -8.129459734964323, -19.12945973496432])");
-      double force = 0;
-      for (int k = 0; k < 4; ++k)
-        force -= gain[k].get<double>() * p["values"]["robot.state"][k].get<double>();
-      (void)force;
       EXPECT_TRUE(p["values"]["controller.force"].is_number());
     }
   }
@@ -128,6 +121,9 @@ TEST_F(SlowClientServer, AClientThatNeverReadsIsDroppedThenDisconnectedAndOthers
   const web::ServerStats st = server_->stats();
   EXPECT_GT(st.updatesDropped, 0u);
   EXPECT_EQ(st.disconnectedStuck, 1u);
+  const Json health = Json::parse(http(port_, "GET", "/health").body);
+  EXPECT_GT(health["updates_dropped"].get<std::uint64_t>(), 0u);
+  EXPECT_EQ(health["disconnected_stuck"], 1);
   expectAlive();
 }
 

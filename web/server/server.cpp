@@ -255,7 +255,8 @@ void Server::Impl::serveHealth(const WsServer::connection_ptr& con) {
   std::ostringstream body;
   body << "{\"status\": \"" << (st.faulted ? "faulted" : "ok") << "\", \"state\": \""
        << runStateName(st.state) << "\", \"tick\": " << st.tick
-       << ", \"clients\": " << clientCount.load() << "}";
+       << ", \"clients\": " << clientCount.load() << ", \"updates_dropped\": " << dropped.load()
+       << ", \"disconnected_stuck\": " << stuck.load() << "}";
   con->set_status(websocketpp::http::status_code::ok);
   con->append_header("Content-Type", "application/json");
   con->append_header("Cache-Control", "no-store");
