@@ -126,3 +126,41 @@ TEST_F(ApiServer, BatchesAndNotifications) {
 
 }  // namespace
 }  // namespace sot::test
+
+namespace sot::test {
+namespace {
+
+TEST_F(ApiServer, ALongCallHoldsNeitherStreamsNorHealth) {
+  WsClient streamer(port_, "/api");
+  ASSERT_TRUE(streamer.connected());
+  streamer.send(
+      R"({"jsonrpc": "2.0", "method": "signal.subscribe", "params": {"signals": ["robot.state"], "rate_hz": 50}, "id": 1})");
+  ASSERT_TRUE(streamer.reply(1, std::chrono::milliseconds(2000)).has_value());
+  result("runtime.pause");
+  // 1500 ticks at 1 kHz: the step call waits 1.5 s for the loop.
+  HttpResponse stepped;
+  std::thread slow([&] {
+    stepped =
+        rpc(port_,
+            R"({"jsonrpc": "2.0", "method": "runtime.step", "params": {"ticks": 1500}, "id": 2})",
+            kToken);
+  });
+  streamer.drain();
+  const auto t0 = std::chrono::steady_clock::now();
+  std::this_thread::sleep_for(std::chrono::milliseconds(200));
+  const HttpResponse health = http(port_, "GET", "/health");
+  const double healthSeconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() - 0.2;
+  std::this_thread::sleep_for(std::chrono::milliseconds(800));
+  const std::size_t updates = streamer.drain().size();
+  slow.join();
+  EXPECT_NE(stepped.body.find("\"tick\""), std::string::npos) << stepped.body;
+  EXPECT_EQ(health.status, 200);
+  EXPECT_LT(healthSeconds, 0.1) << "/health waited for the call";
+  EXPECT_NEAR(static_cast<double>(updates), 50.0, 8.0) << "the stream went on during the step";
+  result("runtime.start");
+  expectAlive();
+}
+
+}  // namespace
+}  // namespace sot::test

@@ -17,6 +17,7 @@
 #include <websocketpp/config/asio_no_tls.hpp>
 #include <websocketpp/server.hpp>
 
+#include "call_worker.hpp"
 #include "http_rules.hpp"
 
 namespace sot::web {
@@ -73,6 +74,7 @@ struct Server::Impl {
   // Counters: written on the server's thread, read by stats().
   std::atomic<std::uint64_t> messagesSent{0}, bytesSent{0}, dropped{0}, stuck{0}, refused{0};
   std::atomic<std::uint64_t> clientCount{0};
+  CallWorker calls{1024};
 
   Impl(api::Dispatcher& d, ServerOptions o)
       : dispatcher(d), options(std::move(o)), loopback(isLoopback(options.bind)) {}
@@ -172,15 +174,21 @@ void Server::Impl::onClose(const Hdl& hdl) {
 void Server::Impl::onMessage(const Hdl& hdl, const WsServer::message_ptr& msg) {
   const auto it = peers.find(hdl);
   if (it == peers.end()) return;
-  const std::shared_ptr<Peer> peer = it->second;
   if (msg->get_opcode() != websocketpp::frame::opcode::text) {
     send(
         hdl,
         R"({"jsonrpc": "2.0", "error": {"code": -32600, "message": "binary frames are not JSON-RPC: send text"}, "id": null})");
     return;
   }
-  const std::string reply = dispatcher.handle(msg->get_payload(), peer->client);
-  if (!reply.empty()) send(hdl, reply);
+  const bool queued = calls.post([this, hdl, peer = it->second, text = msg->get_payload()] {
+    const std::string reply = dispatcher.handle(text, peer->client);
+    if (!reply.empty()) send(hdl, reply);
+  });
+  if (!queued) {
+    send(
+        hdl,
+        R"({"jsonrpc": "2.0", "error": {"code": -32009, "message": "the server has too many calls waiting: try again"}, "id": null})");
+  }
 }
 
 void Server::Impl::send(const Hdl& hdl, const std::string& text) {
@@ -239,15 +247,27 @@ void Server::Impl::serveRpc(const WsServer::connection_ptr& con) {
     return;
   }
   client.authenticated = !token.empty();
-  const std::string reply = dispatcher.handle(con->get_request_body(), client);
-  if (reply.empty()) {
-    con->set_status(websocketpp::http::status_code::no_content);
-    return;
+  // Answered from the call thread, sent from this one.
+  con->defer_http_response();
+  const bool queued = calls.post([this, con, client, body = con->get_request_body()]() mutable {
+    std::string reply = dispatcher.handle(body, client);
+    boost::asio::post(ws.get_io_service(), [con, reply = std::move(reply)] {
+      if (reply.empty()) {
+        con->set_status(websocketpp::http::status_code::no_content);
+      } else {
+        con->set_status(websocketpp::http::status_code::ok);
+        con->append_header("Content-Type", "application/json");
+        con->append_header("Cache-Control", "no-store");
+        con->set_body(reply);
+      }
+      con->send_http_response();
+    });
+  });
+  if (!queued) {
+    refuse(con, websocketpp::http::status_code::service_unavailable,
+           "too many calls waiting: try again");
+    con->send_http_response();
   }
-  con->set_status(websocketpp::http::status_code::ok);
-  con->append_header("Content-Type", "application/json");
-  con->append_header("Cache-Control", "no-store");
-  con->set_body(reply);
 }
 
 void Server::Impl::serveHealth(const WsServer::connection_ptr& con) {
@@ -362,6 +382,7 @@ void Server::start() {
   s.origins = Origins::forServer(s.options.bind, s.port, s.loopback, s.options.allowedOrigins);
   s.ws.start_accept(ec);
   s.running = true;
+  s.calls.start();
   s.scheduleStream();
   s.thread = std::thread([&s] { s.ws.run(); });
 }
@@ -369,6 +390,7 @@ void Server::start() {
 void Server::stop() {
   Impl& s = *impl_;
   if (!s.running.exchange(false)) return;
+  s.calls.stop();  // its replies may still go out while the connections close
   boost::asio::post(s.ws.get_io_service(), [&s] {
     websocketpp::lib::error_code ec;
     s.ws.stop_listening(ec);
