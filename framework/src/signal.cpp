@@ -10,6 +10,7 @@ namespace sot {
 
 namespace detail {
 bool g_caching = true;
+thread_local bool t_provisional = false;
 std::atomic<std::uint64_t> g_epoch{0};
 
 void throwNotPlugged(const SignalBase& s) {
@@ -36,6 +37,11 @@ void checkSettable(const SignalBase& s, const Value& v) {
   checkValue(v, s.type(), s.shape(), "signal " + s.fullName());
 }
 }  // namespace detail
+
+ProvisionalScope::ProvisionalScope() : previous_(detail::t_provisional) {
+  detail::t_provisional = true;
+}
+ProvisionalScope::~ProvisionalScope() { detail::t_provisional = previous_; }
 
 void setCachingEnabled(bool enabled) { detail::g_caching = enabled; }
 bool cachingEnabled() { return detail::g_caching; }
@@ -136,8 +142,7 @@ void SignalBase::restoreCallback() {
   }
 }
 
-bool SignalBase::needsRecompute() const {
-  if (time_ == kNever || policy_ == Recompute::EveryTick) return true;
+bool SignalBase::dependencyChanged() const {
   for (const Dependency& d : deps_) {
     const SignalBase* node = d.signal->resolve();
     if (node != d.seenNode || node->version_ != d.seenVersion) return true;
@@ -145,11 +150,21 @@ bool SignalBase::needsRecompute() const {
   return false;
 }
 
+bool SignalBase::needsRecompute() const {
+  return time_ == kNever || policy_ == Recompute::EveryTick || dependencyChanged();
+}
+
+bool SignalBase::due(Time t) const {
+  if (!withinPeriod(t)) return needsRecompute();
+  // A provisional value of t: only what changed since makes it stale, not its policy.
+  return provisional_ && time_ == t && dependencyChanged();
+}
+
 bool SignalBase::isOutdated(Time t) const {
   if (!hasCallback_) return false;
   if (!detail::g_caching) return period_ == 1 || !withinPeriod(t);
-  if (withinPeriod(t)) return false;
-  if (needsRecompute()) return true;
+  if (settled(t)) return false;
+  if (due(t)) return true;
   for (const Dependency& d : deps_) {
     if (d.signal->resolve()->isOutdated(t)) return true;
   }
@@ -163,6 +178,7 @@ void SignalBase::recompute(Time t) {
     d.seenVersion = d.seenNode->version_;
   }
   time_ = t;
+  provisional_ = detail::t_provisional;
   ++version_;
 }
 
@@ -174,18 +190,18 @@ void SignalBase::refreshSlow(Time t) {
   }
   checked_ = t;
   checkedEpoch_ = detail::epoch();
-  if (withinPeriod(t)) return;  // with period 1: t <= s.t, not outdated
+  if (settled(t)) return;  // with period 1: t <= s.t, not outdated
   for (const Dependency& d : deps_) {
     SignalBase* src = d.signal->source_ ? d.signal->source_ : d.signal;
     src->refresh(t);
   }
-  if (needsRecompute()) recompute(t);
+  if (due(t)) recompute(t);
 }
 
 void SignalBase::updateSlow(Time t) {
   checked_ = t;
   checkedEpoch_ = detail::epoch();
-  if (!withinPeriod(t) && needsRecompute()) recompute(t);
+  if (due(t)) recompute(t);
 }
 
 void SignalBase::checkNoCycle(const SignalBase& from) const {

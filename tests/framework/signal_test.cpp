@@ -93,6 +93,61 @@ TEST(Signal, EveryTickSignalRecomputesOncePerNewTime) {
   EXPECT_EQ(c.computations, 2);
 }
 
+TEST(Signal, AProvisionalValueGivesWayToAChangeBeforeItsTick) {
+  Offset e("e");
+  e.x.setConstant(1.0);
+  EXPECT_EQ(e.y(5), 2.0);
+  e.x.setConstant(2.0);
+  EXPECT_EQ(e.y(5), 2.0) << "without the scope, a value of t is kept for t";
+  {
+    const ProvisionalScope ahead;
+    EXPECT_EQ(e.y(6), 3.0);
+  }
+  e.x.setConstant(3.0);
+  EXPECT_TRUE(e.y.isOutdated(6));
+  EXPECT_EQ(e.y(6), 4.0) << "the change made after the provisional read is seen at 6";
+  EXPECT_EQ(e.computations, 3);
+  e.x.setConstant(4.0);
+  EXPECT_EQ(e.y(6), 4.0) << "computed at 6 for good now: the change shows at 7";
+  EXPECT_EQ(e.y(7), 5.0);
+}
+
+TEST(Signal, AProvisionalValueWithNothingChangedIsTheTicksValue) {
+  Offset e("e");
+  e.x.setConstant(1.0);
+  {
+    const ProvisionalScope ahead;
+    EXPECT_EQ(e.y(5), 2.0);
+  }
+  e.y.update(5);
+  EXPECT_EQ(e.y(5), 2.0);
+  EXPECT_EQ(e.computations, 1);
+  Clock c("c");
+  {
+    const ProvisionalScope ahead;
+    EXPECT_EQ(c.value(4), 4.0);
+  }
+  EXPECT_FALSE(c.value.isOutdated(4)) << "an every-tick policy alone does not outdate it at 4";
+  EXPECT_EQ(c.value(4), 4.0);
+  EXPECT_EQ(c.computations, 1);
+}
+
+TEST(Signal, AChangeReachesThroughAChainOfProvisionalValues) {
+  Offset a("a");
+  Offset b("b");
+  b.x.plug(a.y);
+  a.x.setConstant(1.0);
+  {
+    const ProvisionalScope ahead;
+    EXPECT_EQ(b.y(3), 3.0);
+  }
+  a.x.setConstant(5.0);
+  EXPECT_TRUE(b.y.isOutdated(3));
+  EXPECT_EQ(b.y(3), 7.0);
+  EXPECT_EQ(a.computations, 2);
+  EXPECT_EQ(b.computations, 2);
+}
+
 TEST(Signal, PluggedInputFollowsItsSource) {
   Clock c("c");
   Offset e("e");

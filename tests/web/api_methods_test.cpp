@@ -164,3 +164,28 @@ TEST_F(ApiServer, ALongCallHoldsNeitherStreamsNorHealth) {
 
 }  // namespace
 }  // namespace sot::test
+
+namespace sot::test {
+namespace {
+
+TEST_F(ApiServer, EveryWriteBeforeATickIsCheckedAndSeenByIt) {
+  result("runtime.pause");
+  const Json state = result("signal.get", {{"signal", "robot.state"}, {"recompute", true}});
+  const std::int64_t next = result(
+      "signal.set", {{"signal", "controller.gain"}, {"value", {1.0, 0.0, 0.0, 0.0}}})["tick"];
+  // The same boundary, a second write: still rehearsed, and the one the tick uses.
+  const Json wrong = call("signal.set", {{"signal", "controller.gain"}, {"value", {1.0, 2.0}}});
+  EXPECT_EQ(errorCode(wrong), -32602) << wrong.dump();
+  EXPECT_EQ(result("signal.set",
+                   {{"signal", "controller.gain"}, {"value", {0.0, 2.0, 0.0, 0.0}}})["tick"],
+            next);
+  result("runtime.step", {{"ticks", 1}});
+  const double force = result("signal.get", {{"signal", "controller.force"}})["value"];
+  EXPECT_DOUBLE_EQ(force, -2.0 * state["value"][1].get<double>())
+      << "force = -gain . state at tick " << next;
+  result("runtime.start");
+  expectAlive();
+}
+
+}  // namespace
+}  // namespace sot::test

@@ -119,6 +119,8 @@ Json signalGet(Runtime& rt, const Json& params) {
   };
   const Read r = rt.execute([&](Graph& g) {
     SignalBase& s = g.pool.signal(path);
+    // Computed ahead of the next tick, provisionally: a write before it still counts.
+    const ProvisionalScope provisional;
     Value v = recompute ? s.read(rt.status().tick) : s.peek();
     return Read{std::move(v), s.time(), s.type()};
   });
@@ -133,6 +135,8 @@ Json signalGet(Runtime& rt, const Json& params) {
 template <class Undo>
 void rehearse(Graph& g, Time t, Undo&& undo) {
   const SignalBase* at = nullptr;
+  // Provisional: a second change before the tick is still seen by it.
+  const ProvisionalScope provisional;
   try {
     for (SignalBase* s : g.scheduler.schedule()) {
       at = s;

@@ -43,8 +43,24 @@ enum class Recompute {
 void setCachingEnabled(bool enabled);
 bool cachingEnabled();
 
+/// While one exists on a thread, what that thread computes is provisional: computed ahead of
+/// the tick of time t (a change rehearsed, a read on request), it is recomputed at the same t
+/// when one of its dependencies changes before that tick. Otherwise a signal computed at t is
+/// not recomputed at t (docs/signals.md), and a change made after it would show only at t + 1.
+class ProvisionalScope {
+ public:
+  ProvisionalScope();
+  ~ProvisionalScope();
+  ProvisionalScope(const ProvisionalScope&) = delete;
+  ProvisionalScope& operator=(const ProvisionalScope&) = delete;
+
+ private:
+  bool previous_;
+};
+
 namespace detail {
 extern bool g_caching;
+extern thread_local bool t_provisional;
 /// Counts changes made from outside evaluation (constants, writes, plugs). A signal found up to
 /// date at time t stays so until the next change: reads at the same time skip the walk.
 extern std::atomic<std::uint64_t> g_epoch;
@@ -158,6 +174,12 @@ class SignalBase {
   void refreshSlow(Time t);
   void updateSlow(Time t);
   bool withinPeriod(Time t) const { return time_ != kNever && t < time_ + period_; }
+  /// Up to date for t without looking further: within its period, and not a provisional value
+  /// of t (which a changed dependency may still outdate).
+  bool settled(Time t) const { return withinPeriod(t) && !(provisional_ && time_ == t); }
+  /// To be recomputed at t, its dependencies being up to date.
+  bool due(Time t) const;
+  bool dependencyChanged() const;
   bool needsRecompute() const;
   void recompute(Time t);
   void checkNoCycle(const SignalBase& from) const;
@@ -169,6 +191,7 @@ class SignalBase {
   std::uint64_t version_ = 0;
   bool hasCallback_ = false;
   bool hasFunction_ = false;
+  bool provisional_ = false;
   Recompute policy_ = Recompute::OnChange;
   Time period_ = 1;
   std::vector<Dependency> deps_;
