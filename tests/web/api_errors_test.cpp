@@ -119,6 +119,10 @@ TEST_F(ApiServer, HttpRefusalsAreStatusesWithAMessage) {
   const HttpResponse again =
       http(port_, "GET", "/index.html", {{"If-None-Match", index.headers.at("etag")}});
   EXPECT_EQ(again.status, 304);
+  const HttpResponse head = http(port_, "HEAD", "/index.html");
+  EXPECT_EQ(head.status, 200);
+  EXPECT_TRUE(head.body.empty());
+  EXPECT_EQ(head.headers.at("content-length"), std::to_string(index.body.size()));
   const HttpResponse health = http(port_, "GET", "/health");
   EXPECT_EQ(health.status, 200);
   EXPECT_EQ(Json::parse(health.body)["status"], "ok");
@@ -196,6 +200,18 @@ TEST_F(ApiServer, WritesAreRateLimitedPerClient) {
   EXPECT_EQ(answered, n);
   EXPECT_GT(limited, 0);
   EXPECT_LT(limited, n - 300);
+  // Over HTTP, one budget per remote address.
+  Json batch = Json::array();
+  for (int i = 0; i < n; ++i) {
+    batch.push_back({{"jsonrpc", "2.0"},
+                     {"method", "signal.set"},
+                     {"params", {{"signal", "controller.gain"}, {"value", {0, 0, 0, 0}}}},
+                     {"id", i}});
+  }
+  const Json replies = Json::parse(rpc(port_, batch.dump(), kToken).body);
+  int httpLimited = 0;
+  for (const Json& r : replies) httpLimited += r.contains("error") ? 1 : 0;
+  EXPECT_GT(httpLimited, 0);
   expectAlive();
 }
 

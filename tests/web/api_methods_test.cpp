@@ -48,8 +48,10 @@ TEST_F(ApiServer, SignalsGetSetPlugAndUnplug) {
   EXPECT_EQ(gain["type"], "vector");
   ASSERT_EQ(gain["value"].size(), 4u);
   EXPECT_TRUE(gain["time"].is_null()) << "a constant was never computed";
+  EXPECT_TRUE(gain["tick"].is_null());
   const Json state = result("signal.get", {{"signal", "robot.state"}});
-  EXPECT_TRUE(state["time"].is_number());
+  EXPECT_NEAR(state["time"].get<double>(), 0.001 * state["tick"].get<double>(), 1e-12)
+      << "time in seconds, tick the index";
 
   const Json zero = Json::array({0.0, 0.0, 0.0, 0.0});
   const std::int64_t at =
@@ -99,6 +101,10 @@ TEST_F(ApiServer, DeploymentExportAndLoadRoundTrip) {
   result("deployment.load", {{"descriptor", exported}});
   EXPECT_EQ(result("signal.get", {{"signal", "controller.gain"}})["value"],
             exported["set"]["controller.gain"]);
+  const Json patch = {{"entities", {{{"name", "k3"}, {"type", "FeedbackController"}}}}};
+  result("deployment.load", {{"descriptor", patch}, {"partial", true}});
+  EXPECT_EQ(result("entity.list").size(), 3u) << "a partial load adds to the running graph";
+  result("entity.delete", {{"name", "k3"}});
   const Json again = result("deployment.export");
   EXPECT_EQ(again["entities"].size(), exported["entities"].size());
   EXPECT_EQ(again["plugs"], exported["plugs"]);
@@ -183,6 +189,29 @@ TEST_F(ApiServer, EveryWriteBeforeATickIsCheckedAndSeenByIt) {
   const double force = result("signal.get", {{"signal", "controller.force"}})["value"];
   EXPECT_DOUBLE_EQ(force, -2.0 * state["value"][1].get<double>())
       << "force = -gain . state at tick " << next;
+  result("runtime.start");
+  expectAlive();
+}
+
+}  // namespace
+}  // namespace sot::test
+
+namespace sot::test {
+namespace {
+
+TEST_F(ApiServer, StartClearsAFaultOnceItsCauseIsGone) {
+  // A command is not rehearsed: a gain of the wrong size faults the next tick.
+  result("command.call",
+         {{"entity", "controller"}, {"command", "setGain"}, {"args", {{1.0, 2.0}}}});
+  for (int i = 0; i < 100 && !runtime_->status().faulted; ++i) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+  const Json info = result("runtime.info");
+  ASSERT_TRUE(info["faulted"].get<bool>());
+  EXPECT_NE(info["fault"].get<std::string>().find("controller.force"), std::string::npos);
+  EXPECT_EQ(Json::parse(http(port_, "GET", "/health").body)["status"], "faulted");
+  result("command.call",
+         {{"entity", "controller"}, {"command", "setGain"}, {"args", {{0.0, 0.0, 0.0, 0.0}}}});
   result("runtime.start");
   expectAlive();
 }

@@ -26,6 +26,22 @@ TEST(HttpRules, HostAndOriginAreTheServersOwn) {
   EXPECT_FALSE(lan.hostAllowed("localhost:80")) << "bound elsewhere, loopback names are foreign";
 }
 
+TEST(HttpRules, BoundToEveryInterfaceAnyNameWithThePortAndItsOwnOrigin) {
+  const Origins any = Origins::forServer("0.0.0.0", 8080, false, {});
+  EXPECT_TRUE(any.hostAllowed("192.168.1.5:8080"));
+  EXPECT_TRUE(any.hostAllowed("robot.local:8080"));
+  EXPECT_FALSE(any.hostAllowed("robot.local:8081"));
+  EXPECT_FALSE(any.hostAllowed(":8080"));
+  EXPECT_TRUE(any.originAllowed("http://robot.local:8080", "robot.local:8080"));
+  EXPECT_FALSE(any.originAllowed("http://evil.example", "robot.local:8080"));
+  EXPECT_FALSE(any.originAllowed("http://robot.local:8080", "other.local:8080"));
+  EXPECT_TRUE(isLoopbackAddress("127.0.0.1"));
+  EXPECT_TRUE(isLoopbackAddress("127.1.2.3"));
+  EXPECT_TRUE(isLoopbackAddress("::1"));
+  EXPECT_FALSE(isLoopbackAddress("0.0.0.0"));
+  EXPECT_TRUE(isWildcardAddress("::"));
+}
+
 TEST(HttpRules, TokensFromHeadersAndQueries) {
   EXPECT_EQ(bearerToken("Bearer abc"), "abc");
   EXPECT_EQ(bearerToken("bearer  abc "), "abc");

@@ -43,6 +43,10 @@ Json runtimeStats(Runtime& rt) {
 
 Json start(Runtime& rt) {
   const RuntimeStatus st = rt.status();
+  // Starting again after a fault clears it: the loop then retries from where it stopped.
+  if (st.faulted && !rt.clearFault()) {
+    throw Error(ErrorCode::Busy, "the request queue is full: try again");
+  }
   if (st.state == RunState::Stopped) {
     rt.start(false);
   } else if (st.state == RunState::Paused && !rt.resume()) {
@@ -124,8 +128,11 @@ Json signalGet(Runtime& rt, const Json& params) {
     Value v = recompute ? s.read(rt.status().tick) : s.peek();
     return Read{std::move(v), s.time(), s.type()};
   });
+  // The signal's stamp is a tick index; `time` is in seconds, as everywhere in the protocol.
+  const double period = rt.status().period;
   return {{"value", valueToJson(r.value)},
-          {"time", r.time == kNever ? Json() : Json(r.time)},
+          {"tick", r.time == kNever ? Json() : Json(r.time)},
+          {"time", r.time == kNever ? Json() : Json(static_cast<double>(r.time) * period)},
           {"type", typeName(r.type)}};
 }
 
@@ -317,7 +324,12 @@ Json deploymentLoad(Runtime& rt, LiveDeployment& live, const Json& params,
   if (!d.is_object() && !d.is_string()) {
     throw RpcError(kInvalidParams, "params.descriptor must be a descriptor object or its text");
   }
-  live.load(d.is_string() ? d.get<std::string>() : d.dump(), "deployment.load", options.baseDir);
+  const std::string text = d.is_string() ? d.get<std::string>() : d.dump();
+  if (boolParam(params, "partial", false)) {
+    live.apply(text, "deployment.load", options.baseDir);
+  } else {
+    live.load(text, "deployment.load", options.baseDir);
+  }
   return tickResult(rt);
 }
 

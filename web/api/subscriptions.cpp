@@ -104,7 +104,8 @@ void Subscriptions::poll(std::int64_t nowNs, std::vector<std::string>& out) {
     if (nowNs < e->dueNs) continue;
     // One period later; after a stall, start again from now instead of bursting.
     e->dueNs = std::max(e->dueNs + e->periodNs, nowNs - e->periodNs);
-    if (e->watch->latestTick() == e->lastTick) continue;
+    // Nothing before the first tick, nor twice the same tick.
+    if (e->watch->latestTick() <= 0 || e->watch->latestTick() == e->lastTick) continue;
     e->watch->read(e->snapshot);
     e->lastTick = e->snapshot.tick;
     const std::int64_t tick = e->snapshot.tick - 1;  // the last tick computed

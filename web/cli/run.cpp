@@ -15,7 +15,8 @@ namespace {
 
 const char* const kRunHelp =
     R"(usage: sot run DEPLOYMENT.json [--port 8080] [--bind 127.0.0.1] [--token T] [--static DIR]
-                               [--paused] [--print SIGS] [--duration S] [--no-server]
+                               [--allow-origin ORIGINS] [--paused] [--print SIGS]
+                               [--duration S] [--no-server]
        sot run DEPLOYMENT.json --ticks N [--print ENT.SIG[,ENT.SIG...]]
 
 Loads a deployment and runs its control loop.
@@ -26,8 +27,10 @@ statistics. --paused starts it paused. --print prints the named signals once per
 the JSON lines below. The API server (docs/protocol.md) and the dashboard listen on --bind
 (127.0.0.1) and --port (8080; 0 picks a free port): it prints `token: T` (when --token is not
 given, a random one) and `listening: http://HOST:PORT/` once ready. Writes need the token; bound
-to an address other than loopback, every call needs it. --static serves the dashboard from
-another folder; --no-server runs the loop alone.
+to an address other than loopback, every call needs it. Browsers are refused unless the page
+comes from the server itself or from an origin listed by --allow-origin (comma-separated, e.g.
+https://proxy.example). --static serves the dashboard from another folder; --no-server runs the
+loop alone.
 
 Batch (--ticks N): no wall clock; computes ticks 0 to N-1 as fast as possible and prints, after
 each, one JSON line
@@ -212,9 +215,9 @@ int realTime(std::unique_ptr<Graph> graph, const Options& o, Session& session,
 
 int runCommand(const std::vector<std::string>& args) {
   try {
-    const Options o =
-        parseOptions(args, {"help", "paused", "no-server"},
-                     {"ticks", "print", "duration", "port", "bind", "token", "static"});
+    const Options o = parseOptions(
+        args, {"help", "paused", "no-server"},
+        {"ticks", "print", "duration", "port", "bind", "token", "static", "allow-origin"});
     if (o.has("help")) {
       std::fputs(kRunHelp, stdout);
       return kOk;
@@ -225,7 +228,7 @@ int runCommand(const std::vector<std::string>& args) {
     if (o.has("ticks") && (o.has("duration") || o.has("paused"))) {
       throw UsageError("--duration and --paused apply to real time; batch runs take --ticks only");
     }
-    for (const char* server : {"port", "bind", "token", "static", "no-server"}) {
+    for (const char* server : {"port", "bind", "token", "static", "allow-origin", "no-server"}) {
       if (o.has("ticks") && o.has(server)) {
         throw UsageError(std::string("--") + server + " applies to real time, not to --ticks");
       }

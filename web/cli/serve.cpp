@@ -2,6 +2,7 @@
 
 #include <api.hpp>
 #include <cstdio>
+#include <http_rules.hpp>
 #include <random>
 #include <server.hpp>
 #include <sot/live_deployment.hpp>
@@ -35,10 +36,6 @@ int portFrom(const Options& o) {
   return port;
 }
 
-bool loopbackAddress(const std::string& bind) {
-  return bind == "127.0.0.1" || bind == "::1" || bind.rfind("127.", 0) == 0;
-}
-
 }  // namespace
 
 struct ApiService::Impl {
@@ -60,7 +57,9 @@ ApiService::ApiService(Runtime& runtime, Session& session, const Options& o,
   server.bind = o.get("bind", "127.0.0.1");
   server.port = portFrom(o);
   server.staticDir = o.get("static", SOT_WEB_DIR);
-  api.loopback = loopbackAddress(server.bind);
+  api.loopback = web::isLoopbackAddress(server.bind);
+  for (const auto& origin : splitCommas(o.get("allow-origin")))
+    server.allowedOrigins.push_back(origin);
   api.baseDir = descriptorDir;
   impl_ = std::make_unique<Impl>(runtime, session, std::move(api), std::move(server));
   impl_->server.start();

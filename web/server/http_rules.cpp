@@ -13,10 +13,6 @@ std::string lower(std::string s) {
   return s;
 }
 
-bool isLoopbackName(const std::string& host) {
-  return host == "127.0.0.1" || host == "localhost" || host == "::1" || host == "[::1]";
-}
-
 int hexValue(char c) {
   if (c >= '0' && c <= '9') return c - '0';
   if (c >= 'a' && c <= 'f') return c - 'a' + 10;
@@ -26,13 +22,22 @@ int hexValue(char c) {
 
 }  // namespace
 
+bool isLoopbackAddress(const std::string& address) {
+  return address.rfind("127.", 0) == 0 || address == "::1";
+}
+
+bool isWildcardAddress(const std::string& address) {
+  return address == "0.0.0.0" || address == "::";
+}
+
 Origins Origins::forServer(const std::string& bind, int port, bool loopback,
                            const std::vector<std::string>& extraOrigins) {
   Origins o;
   const std::string p = ":" + std::to_string(port);
   const bool v6 = bind.find(':') != std::string::npos;
   o.hosts.push_back(lower(v6 ? "[" + bind + "]" : bind) + p);
-  if (loopback || isLoopbackName(bind)) {
+  if (isWildcardAddress(bind)) o.anyHostPort = p;
+  if (loopback || isLoopbackAddress(bind)) {
     for (const char* name : {"127.0.0.1", "localhost", "[::1]"}) o.hosts.push_back(name + p);
   }
   for (const auto& origin : extraOrigins) o.allowedOrigins.push_back(lower(origin));
@@ -41,15 +46,21 @@ Origins Origins::forServer(const std::string& bind, int port, bool loopback,
 
 bool Origins::hostAllowed(const std::string& host) const {
   const std::string h = lower(host);
+  if (!anyHostPort.empty() && h.size() > anyHostPort.size() &&
+      h.compare(h.size() - anyHostPort.size(), anyHostPort.size(), anyHostPort) == 0) {
+    return true;
+  }
   return std::find(hosts.begin(), hosts.end(), h) != hosts.end();
 }
 
-bool Origins::originAllowed(const std::string& origin) const {
+bool Origins::originAllowed(const std::string& origin, const std::string& host) const {
   if (origin.empty()) return true;
   const std::string o = lower(origin);
   for (const auto& h : hosts) {
     if (o == "http://" + h) return true;
   }
+  // Bound to every interface: the page's own origin is the name it reached the server by.
+  if (!anyHostPort.empty() && hostAllowed(host) && o == "http://" + lower(host)) return true;
   return std::find(allowedOrigins.begin(), allowedOrigins.end(), o) != allowedOrigins.end();
 }
 

@@ -16,14 +16,23 @@ namespace sot::web {
 struct Origins {
   std::vector<std::string> hosts;           ///< "host:port"
   std::vector<std::string> allowedOrigins;  ///< besides http://HOST for each host above
+  /// Bound to every interface (0.0.0.0, ::): any name with the port. Every call then needs
+  /// the token, so a page that rebinds a name to this machine can read nothing.
+  std::string anyHostPort;
 
   static Origins forServer(const std::string& bind, int port, bool loopback,
                            const std::vector<std::string>& extraOrigins);
   /// A Host header (case-insensitive name, port required).
   bool hostAllowed(const std::string& host) const;
-  /// An Origin header; empty (a client that is not a browser) is allowed.
-  bool originAllowed(const std::string& origin) const;
+  /// An Origin header, given the request's Host; empty (a client that is not a browser) is
+  /// allowed.
+  bool originAllowed(const std::string& origin, const std::string& host = "") const;
 };
+
+/// 127.0.0.0/8 and ::1.
+bool isLoopbackAddress(const std::string& address);
+/// 0.0.0.0 and ::.
+bool isWildcardAddress(const std::string& address);
 
 /// "Authorization: Bearer T" -> T; empty when absent or of another scheme.
 std::string bearerToken(const std::string& authorization);

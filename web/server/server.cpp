@@ -34,10 +34,6 @@ std::int64_t nowNs() {
       .count();
 }
 
-bool isLoopback(const std::string& bind) {
-  return bind == "127.0.0.1" || bind == "::1" || bind == "localhost" || bind.rfind("127.", 0) == 0;
-}
-
 std::string jsonMessage(const std::string& message) {
   std::string out = "{\"error\": \"";
   for (const char c : message) {
@@ -75,9 +71,12 @@ struct Server::Impl {
   std::atomic<std::uint64_t> messagesSent{0}, bytesSent{0}, dropped{0}, stuck{0}, refused{0};
   std::atomic<std::uint64_t> clientCount{0};
   CallWorker calls{1024};
+  /// HTTP writers' budgets, by remote address (WebSocket clients have theirs in Peer).
+  std::mutex budgetsMutex;
+  std::map<std::string, WriteBudget> budgets;
 
   Impl(api::Dispatcher& d, ServerOptions o)
-      : dispatcher(d), options(std::move(o)), loopback(isLoopback(options.bind)) {}
+      : dispatcher(d), options(std::move(o)), loopback(isLoopbackAddress(options.bind)) {}
 
   void setUp();
   bool validate(const Hdl& hdl);
@@ -93,13 +92,23 @@ struct Server::Impl {
   void flush(const Hdl& hdl, Peer& peer, std::int64_t now);
   void send(const Hdl& hdl, const std::string& text);
   bool refuse(const WsServer::connection_ptr& con, Status status, const std::string& message);
+  bool takeHttpBudget(const std::string& remote);
 };
+
+bool Server::Impl::takeHttpBudget(const std::string& remote) {
+  const std::lock_guard<std::mutex> lock(budgetsMutex);
+  if (budgets.size() > 4096) budgets.clear();  // bounded: forgetting resets to a full burst
+  const api::ApiOptions& o = dispatcher.options();
+  auto it = budgets.try_emplace(remote, o.writesPerSecond, o.writeBurst).first;
+  return it->second.take(nowNs());
+}
 
 void Server::Impl::setUp() {
   ws.clear_access_channels(websocketpp::log::alevel::all);
   ws.clear_error_channels(websocketpp::log::elevel::all);
   ws.init_asio();
   ws.set_reuse_addr(true);
+  ws.set_user_agent("sot");
   ws.set_max_message_size(options.maxMessageBytes);
   ws.set_max_http_body_size(options.maxMessageBytes);
   ws.set_validate_handler([this](const Hdl& h) { return validate(h); });
@@ -125,7 +134,7 @@ bool Server::Impl::validate(const Hdl& hdl) {
     return refuse(con, websocketpp::http::status_code::forbidden,
                   "Host header is not this server's");
   }
-  if (!origins.originAllowed(con->get_request_header("Origin"))) {
+  if (!origins.originAllowed(con->get_request_header("Origin"), con->get_request_header("Host"))) {
     return refuse(con, websocketpp::http::status_code::forbidden,
                   "Origin " + con->get_request_header("Origin") + " is not allowed");
   }
@@ -229,7 +238,7 @@ void Server::Impl::onHttp(const Hdl& hdl) {
 }
 
 void Server::Impl::serveRpc(const WsServer::connection_ptr& con) {
-  if (!origins.originAllowed(con->get_request_header("Origin"))) {
+  if (!origins.originAllowed(con->get_request_header("Origin"), con->get_request_header("Host"))) {
     refuse(con, websocketpp::http::status_code::forbidden,
            "Origin " + con->get_request_header("Origin") + " is not allowed");
     return;
@@ -247,6 +256,9 @@ void Server::Impl::serveRpc(const WsServer::connection_ptr& con) {
     return;
   }
   client.authenticated = !token.empty();
+  websocketpp::lib::asio::error_code aec;
+  const std::string remote = con->get_raw_socket().remote_endpoint(aec).address().to_string();
+  client.writeAllowed = [this, remote] { return takeHttpBudget(remote); };
   // Answered from the call thread, sent from this one.
   con->defer_http_response();
   const bool queued = calls.post([this, con, client, body = con->get_request_body()]() mutable {
@@ -301,11 +313,15 @@ void Server::Impl::serveFile(const WsServer::connection_ptr& con, const std::str
     con->set_status(websocketpp::http::status_code::not_modified);
     return;
   }
+  con->set_status(websocketpp::http::status_code::ok);
+  con->append_header("Content-Type", contentType(*file));
+  if (con->get_request().get_method() == "HEAD") {
+    con->append_header("Content-Length", std::to_string(info.st_size));
+    return;
+  }
   std::ifstream in(*file, std::ios::binary);
   std::ostringstream content;
   content << in.rdbuf();
-  con->set_status(websocketpp::http::status_code::ok);
-  con->append_header("Content-Type", contentType(*file));
   con->set_body(content.str());
 }
 
