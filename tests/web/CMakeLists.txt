@@ -9,7 +9,7 @@ sot_add_test(api_server_test SOURCES api_methods_test.cpp api_errors_test.cpp ap
              http_client.cpp ws_client.cpp stalled_client.cpp LINK sot_server Boost::headers websocketpp::websocketpp
              nlohmann_json::nlohmann_json)
 target_compile_definitions(api_server_test PRIVATE SOT_TEST_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-add_dependencies(api_server_test sot_tutorial)
+add_dependencies(api_server_test sot_tutorial sot_operators)
 
 sot_add_test(http_rules_test SOURCES http_rules_test.cpp LINK sot_server)
 

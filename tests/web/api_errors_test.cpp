@@ -55,6 +55,18 @@ TEST_F(ApiServer, EveryErrorCodeNamesWhatIsAtFault) {
   expectAlive();
 }
 
+TEST_F(ApiServer, APlugThatClosesACycleIsRefused) {
+  const Json patch = {{"plugins", {"operators"}},
+                      {"entities", {{{"name", "sum"}, {"type", "Add_of_double"}}}},
+                      {"set", {{"sum.sin0", 1.0}, {"sum.sin1", 2.0}}}};
+  result("deployment.load", {{"descriptor", patch}, {"partial", true}});
+  const Json r = call("signal.plug", {{"from", "sum.sout"}, {"to", "sum.sin1"}});
+  EXPECT_EQ(errorCode(r), -32005) << r.dump();
+  EXPECT_NE(r["error"]["message"].get<std::string>().find("sum.sin1"), std::string::npos);
+  EXPECT_EQ(result("signal.get", {{"signal", "sum.sin1"}})["value"], 2.0) << "left as it was";
+  expectAlive();
+}
+
 TEST_F(ApiServer, MalformedMessagesGetJsonRpcErrors) {
   const std::vector<std::pair<std::string, int>> cases = {
       {"{", -32700},
