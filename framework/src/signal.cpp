@@ -162,7 +162,7 @@ bool SignalBase::due(Time t) const {
 
 bool SignalBase::isOutdated(Time t) const {
   if (!hasCallback_) return false;
-  if (!detail::g_caching) return period_ == 1 || !withinPeriod(t);
+  if (!detail::g_caching) return period_ == 1 || !settled(t);
   if (settled(t)) return false;
   if (due(t)) return true;
   for (const Dependency& d : deps_) {
@@ -185,7 +185,7 @@ void SignalBase::recompute(Time t) {
 void SignalBase::refreshSlow(Time t) {
   if (!detail::g_caching) {
     // Every read recomputes; a period is part of the semantics, not a cache, and still holds.
-    if (period_ == 1 || !withinPeriod(t)) recompute(t);
+    if (period_ == 1 || !settled(t)) recompute(t);
     return;
   }
   checked_ = t;
@@ -195,13 +195,22 @@ void SignalBase::refreshSlow(Time t) {
     SignalBase* src = d.signal->source_ ? d.signal->source_ : d.signal;
     src->refresh(t);
   }
-  if (due(t)) recompute(t);
+  settle(t);
 }
 
 void SignalBase::updateSlow(Time t) {
   checked_ = t;
   checkedEpoch_ = detail::epoch();
-  if (due(t)) recompute(t);
+  settle(t);
+}
+
+void SignalBase::settle(Time t) {
+  if (due(t)) {
+    recompute(t);
+  } else if (!detail::t_provisional) {
+    // Found current outside a scope (by the tick): computed at t for good, as if just now.
+    provisional_ = false;
+  }
 }
 
 void SignalBase::checkNoCycle(const SignalBase& from) const {

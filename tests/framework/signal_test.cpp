@@ -148,6 +148,20 @@ TEST(Signal, AChangeReachesThroughAChainOfProvisionalValues) {
   EXPECT_EQ(b.computations, 2);
 }
 
+TEST(Signal, TheTickConfirmsAProvisionalValueItFindsCurrent) {
+  Offset e("e");
+  e.x.setConstant(1.0);
+  {
+    const ProvisionalScope ahead;
+    EXPECT_EQ(e.y(5), 2.0);
+  }
+  e.y.update(5);  // the tick: nothing changed, the value is the tick's own now
+  e.x.setConstant(2.0);
+  EXPECT_EQ(e.y(5), 2.0) << "as if the tick had computed it: kept for 5";
+  EXPECT_EQ(e.computations, 1);
+  EXPECT_EQ(e.y(6), 3.0);
+}
+
 TEST(Signal, PluggedInputFollowsItsSource) {
   Clock c("c");
   Offset e("e");

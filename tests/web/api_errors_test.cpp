@@ -67,6 +67,37 @@ TEST_F(ApiServer, APlugThatClosesACycleIsRefused) {
   expectAlive();
 }
 
+TEST_F(ApiServer, ARefusedWriteOnAnOutputPutsItBack) {
+  const Json state = result("signal.get", {{"signal", "robot.state"}});
+  const Json stored = call("signal.set", {{"signal", "robot.state"}, {"value", {0.0, 0.0}}});
+  EXPECT_EQ(errorCode(stored), -32602) << stored.dump();
+  const Json now = result("signal.get", {{"signal", "robot.state"}});
+  EXPECT_EQ(now["value"].size(), 4u) << "the stored state is back";
+  const Json computed = call("signal.set", {{"signal", "controller.force"}, {"value", 1.0}});
+  ASSERT_TRUE(computed.contains("result")) << "a computed output may become a constant";
+  result("signal.set", {{"signal", "controller.gain"}, {"value", {1.0, 2.0, 3.0, 4.0}}});
+  const Json described = result("entity.describe", {{"name", "controller"}});
+  EXPECT_EQ(described["signals"][2]["status"], "constant");
+  (void)state;
+  expectAlive();
+}
+
+TEST_F(ApiServer, BatchesAndHandshakesAreBounded) {
+  Json batch = Json::array();
+  for (int i = 0; i < 300; ++i)
+    batch.push_back({{"jsonrpc", "2.0"}, {"method", "runtime.info"}, {"id", i}});
+  const Json refused = Json::parse(rpc(port_, batch.dump()).body);
+  EXPECT_EQ(refused["error"]["code"], -32600) << refused.dump().substr(0, 200);
+  EXPECT_NE(refused["error"]["message"].get<std::string>().find("at most 256"), std::string::npos);
+  WsClient malformed(port_, "/api?token=%zz");
+  EXPECT_EQ(malformed.handshakeStatus(), 401) << "a token that does not decode is a wrong token";
+  // Handshakes dropped at once never keep a place: 70 of them, then a client still gets in.
+  for (int i = 0; i < 70; ++i) StalledWsClient gone(port_);
+  WsClient after(port_, "/api");
+  EXPECT_TRUE(after.connected());
+  expectAlive();
+}
+
 TEST_F(ApiServer, MalformedMessagesGetJsonRpcErrors) {
   const std::vector<std::pair<std::string, int>> cases = {
       {"{", -32700},
@@ -193,36 +224,61 @@ TEST_F(ApiServer, WebSocketSecurity) {
   expectAlive();
 }
 
-TEST_F(ApiServer, WritesAreRateLimitedPerClient) {
+/// A write budget small enough that calls waiting for the loop (1 ms each) exceed it.
+class RateLimitedServer : public ApiServer {
+ protected:
+  void SetUp() override {
+    api::ApiOptions o;
+    o.writesPerSecond = 20.0;
+    o.writeBurst = 40.0;
+    startWith(web::ServerOptions{}, o);
+  }
+};
+
+TEST_F(RateLimitedServer, WritesAreRateLimitedPerClient) {
   WsClient writer(port_, std::string("/api?token=") + kToken);
   ASSERT_TRUE(writer.connected());
   const int n = 600;  // above the default burst of 400
-  for (int i = 0; i < n; ++i) {
-    writer.send(
-        R"({"jsonrpc": "2.0", "method": "signal.set", "params": {"signal": "controller.gain", "value": [0, 0, 0, 0]}, "id": )" +
-        std::to_string(100 + i) + "}");
-  }
   int limited = 0, answered = 0;
-  for (int i = 0; i < n; ++i) {
-    const auto r = writer.reply(100 + i, milliseconds(5000));
-    if (!r) break;
-    ++answered;
-    limited += r->find("-32012") != std::string::npos ? 1 : 0;
+  for (int first = 0; first < n; first += 16) {  // 16 calls in flight, the per-client bound
+    for (int i = first; i < first + 16; ++i) {
+      writer.send(
+          R"({"jsonrpc": "2.0", "method": "signal.set", "params": {"signal": "controller.gain", "value": [0, 0, 0, 0]}, "id": )" +
+          std::to_string(100 + i) + "}");
+    }
+    for (int i = first; i < first + 16; ++i) {
+      const auto r = writer.reply(100 + i, milliseconds(5000));
+      if (!r) break;
+      ++answered;
+      limited += r->find("-32012") != std::string::npos ? 1 : 0;
+    }
   }
-  EXPECT_EQ(answered, n);
-  EXPECT_GT(limited, 0);
-  EXPECT_LT(limited, n - 300);
+  EXPECT_EQ(answered, 608);
+  // 40 at once, then 20 per second: most of 608 writes made in a few seconds are refused.
+  EXPECT_GT(limited, 400);
+  EXPECT_LT(limited, 608 - 40);
+  // A 17th call in flight is refused at once (busy), whatever it is.
+  for (int i = 0; i < 40; ++i) {
+    writer.send(R"({"jsonrpc": "2.0", "method": "runtime.info", "id": 5000})");
+  }
+  std::this_thread::sleep_for(milliseconds(300));
+  int busy = 0;
+  for (const std::string& m : writer.drain()) busy += m.find("-32009") != std::string::npos ? 1 : 0;
+  EXPECT_GT(busy, 0);
   // Over HTTP, one budget per remote address.
   Json batch = Json::array();
-  for (int i = 0; i < n; ++i) {
+  for (int i = 0; i < 256; ++i) {
     batch.push_back({{"jsonrpc", "2.0"},
                      {"method", "signal.set"},
                      {"params", {{"signal", "controller.gain"}, {"value", {0, 0, 0, 0}}}},
                      {"id", i}});
   }
-  const Json replies = Json::parse(rpc(port_, batch.dump(), kToken).body);
   int httpLimited = 0;
-  for (const Json& r : replies) httpLimited += r.contains("error") ? 1 : 0;
+  for (int round = 0; round < 2; ++round) {
+    const Json replies = Json::parse(rpc(port_, batch.dump(), kToken).body);
+    ASSERT_TRUE(replies.is_array());
+    for (const Json& r : replies) httpLimited += r.contains("error") ? 1 : 0;
+  }
   EXPECT_GT(httpLimited, 0);
   expectAlive();
 }

@@ -70,11 +70,10 @@ class Subscriptions {
   /// A new subscription; throws sot::Error naming the signal at fault or the limit reached.
   std::int64_t add(const std::vector<std::string>& signals, double rateHz);
   bool remove(std::int64_t id);
-  std::size_t size() const;
 
-  /// Appends the notifications due at `nowNs` (steady clock) as JSON text: one per
-  /// subscription whose period has elapsed and whose signals have a newer tick.
-  void poll(std::int64_t nowNs, std::vector<std::string>& out);
+  /// Appends the notifications due at `nowNs` (steady clock), each as (subscription, JSON
+  /// text): one per subscription whose period has elapsed and whose signals have a newer tick.
+  void poll(std::int64_t nowNs, std::vector<std::pair<std::int64_t, std::string>>& out);
 
  private:
   struct Entry;

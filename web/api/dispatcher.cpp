@@ -52,6 +52,9 @@ Json reply(const Json& id, const char* key, Json value) {
   return {{"jsonrpc", "2.0"}, {key, std::move(value)}, {"id", id}};
 }
 
+/// Requests in one batch: a bound on the work and the reply one message can ask for.
+constexpr std::size_t kMaxBatch = 256;
+
 bool validId(const Json& id) { return id.is_string() || id.is_number_integer() || id.is_null(); }
 
 }  // namespace
@@ -225,6 +228,12 @@ std::string Dispatcher::handle(const std::string& text, Client& client) {
     if (!message.is_array()) {
       const Json r = callOne(message, client, methods_->table, options_);
       return r.is_null() ? std::string() : toText(r);
+    }
+    if (message.size() > kMaxBatch) {
+      return toText(reply(nullptr, "error",
+                          {{"code", kInvalidRequest},
+                           {"message", "a batch of " + std::to_string(message.size()) +
+                                           " requests: at most " + std::to_string(kMaxBatch)}}));
     }
     if (message.empty()) {
       return toText(

@@ -163,23 +163,33 @@ void rehearse(Graph& g, Time t, Undo&& undo) {
   }
 }
 
-/// Restores an input's plug or constant.
-struct InputState {
-  explicit InputState(SignalBase& s)
-      : input(s),
+/// What a write may change of a signal, to put it back: an input's plug or constant, an
+/// output's callback or stored value.
+struct SignalState {
+  explicit SignalState(SignalBase& s)
+      : signal(s),
         source(s.source() != nullptr ? s.source()->fullName() : std::string()),
-        constant(s.status() == SignalStatus::Constant ? s.peek() : Value()) {}
+        status(s.status()),
+        value(s.status() == SignalStatus::Constant || s.status() == SignalStatus::Stored
+                  ? s.peek()
+                  : Value()) {}
   void restore(Pool& pool) const {
-    if (!source.empty()) {
-      pool.plug(source, input.fullName());
+    if (signal.direction() == Direction::Out) {
+      if (status == SignalStatus::Computed) signal.restoreCallback();
+      if (!value.isNone()) signal.setValue(value);
       return;
     }
-    input.unplug();
-    if (!constant.isNone()) input.setValue(constant);
+    if (!source.empty()) {
+      pool.plug(source, signal.fullName());
+      return;
+    }
+    signal.unplug();
+    if (!value.isNone()) signal.setValue(value);
   }
-  SignalBase& input;
+  SignalBase& signal;
   std::string source;
-  Value constant;
+  SignalStatus status;
+  Value value;
 };
 
 Json signalSet(Runtime& rt, const Json& params) {
@@ -187,7 +197,7 @@ Json signalSet(Runtime& rt, const Json& params) {
   const Json& value = requiredParam(params, "value");
   return rt.execute([&](Graph& g) {
     SignalBase& s = g.pool.signal(path);
-    const InputState before(s);
+    const SignalState before(s);
     s.setValue(valueFromJson(value, s.type(), s.shape(), "signal " + path));
     rehearse(g, rt.status().tick, [&] {
       before.restore(g.pool);
@@ -215,7 +225,7 @@ Json signalPlug(Runtime& rt, const Json& params) {
   const std::string from = stringParam(params, "from");
   const std::string to = stringParam(params, "to");
   return rt.execute([&](Graph& g) {
-    const InputState before(g.pool.signal(to));
+    const SignalState before(g.pool.signal(to));
     const auto undo = [&] { before.restore(g.pool); };
     changeAndCompile(
         g, [&] { g.pool.plug(from, to); }, undo);
@@ -233,7 +243,7 @@ Json signalUnplug(Runtime& rt, const Json& params) {
     SignalBase& input = g.pool.signal(path);
     if (input.source() == nullptr)
       throw Error(ErrorCode::InvalidArgument, path + " is not plugged");
-    const InputState before(input);
+    const SignalState before(input);
     const auto undo = [&] { before.restore(g.pool); };
     changeAndCompile(
         g, [&] { input.unplug(); }, undo);

@@ -92,18 +92,16 @@ bool Subscriptions::remove(std::int64_t id) {
   return true;
 }
 
-std::size_t Subscriptions::size() const {
+void Subscriptions::poll(std::int64_t nowNs,
+                         std::vector<std::pair<std::int64_t, std::string>>& out) {
   const std::lock_guard<std::mutex> lock(mutex_);
-  return entries_.size();
-}
-
-void Subscriptions::poll(std::int64_t nowNs, std::vector<std::string>& out) {
-  const std::lock_guard<std::mutex> lock(mutex_);
+  // Read now: a deployment.load may have changed it since the subscription was made.
+  const double period = runtime_.status().period;
   for (const auto& e : entries_) {
     if (e->dueNs == 0) e->dueNs = nowNs;
     if (nowNs < e->dueNs) continue;
-    // One period later; after a stall, start again from now instead of bursting.
-    e->dueNs = std::max(e->dueNs + e->periodNs, nowNs - e->periodNs);
+    // One period later; after a stall, one period from now instead of a burst.
+    e->dueNs = nowNs - e->dueNs >= e->periodNs ? nowNs + e->periodNs : e->dueNs + e->periodNs;
     // Nothing before the first tick, nor twice the same tick.
     if (e->watch->latestTick() <= 0 || e->watch->latestTick() == e->lastTick) continue;
     e->watch->read(e->snapshot);
@@ -119,9 +117,9 @@ void Subscriptions::poll(std::int64_t nowNs, std::vector<std::string>& out) {
                     {"params",
                      {{"subscription", e->id},
                       {"tick", tick},
-                      {"time", static_cast<double>(tick) * e->loopPeriod},
+                      {"time", static_cast<double>(tick) * period},
                       {"values", std::move(values)}}}};
-    out.push_back(toText(n));
+    out.emplace_back(e->id, toText(n));
   }
 }
 

@@ -1,6 +1,7 @@
 #include <chrono>
 #include <csignal>
 #include <cstdio>
+#include <filesystem>
 #include <nlohmann/json.hpp>
 #include <sot/json.hpp>
 #include <sot/runtime.hpp>
@@ -237,10 +238,8 @@ int runCommand(const std::vector<std::string>& args) {
     auto graph = session.load(o.positional.front());
     if (!graph) return kInvalidDeployment;
     if (o.has("ticks")) return batch(std::move(graph), o);
-    const std::string path = o.positional.front();
-    const std::size_t slash = path.find_last_of('/');
-    return realTime(std::move(graph), o, session,
-                    slash == std::string::npos ? std::string(".") : path.substr(0, slash));
+    const std::filesystem::path dir = std::filesystem::path(o.positional.front()).parent_path();
+    return realTime(std::move(graph), o, session, dir.empty() ? "." : dir.string());
   } catch (const UsageError& e) {
     std::fprintf(stderr, "sot run: %s\n", e.what());
     return kUsage;

@@ -51,7 +51,10 @@ class Client:
         """Several calls in one request: [(method, params), ...] -> results in order, each
         either the result or the RpcError instance (not raised)."""
         requests = [self._request(m, p) for m, p in calls]
-        replies = {r["id"]: r for r in self._post(requests)}
+        answer = self._post(requests)
+        if isinstance(answer, dict):  # the batch itself was refused
+            _result(answer)
+        replies = {r["id"]: r for r in answer}
         out = []
         for r in requests:
             try:
@@ -133,7 +136,8 @@ class Client:
         request = urllib.request.Request(self.url + "/rpc", body, headers, method="POST")
         try:
             with urllib.request.urlopen(request, timeout=self.timeout) as response:
-                return json.loads(response.read().decode())
+                body = response.read().decode()
+                return json.loads(body) if body else None  # 204: notifications only
         except urllib.error.HTTPError as e:
             raise TransportError(f"HTTP {e.code}: {e.read().decode(errors='replace')}") from e
         except (urllib.error.URLError, OSError) as e:

@@ -18,7 +18,10 @@ class CallWorker {
   explicit CallWorker(std::size_t capacity) : capacity_(capacity) {}
   CallWorker(const CallWorker&) = delete;
   CallWorker& operator=(const CallWorker&) = delete;
-  ~CallWorker() { stop(); }
+  ~CallWorker() { stop(Queued::Drop); }
+
+  /// What stop() does with the calls still queued.
+  enum class Queued { Run, Drop };
 
   void start() {
     thread_ = std::thread([this] { run(); });
@@ -35,11 +38,13 @@ class CallWorker {
     return true;
   }
 
-  /// Runs what is queued, then joins.
-  void stop() {
+  /// Runs or drops what is queued (a dropped call is destroyed unrun), then joins.
+  void stop(Queued queued) {
+    std::deque<std::function<void()>> dropped;
     {
       const std::lock_guard<std::mutex> lock(mutex_);
       stopping_ = true;
+      if (queued == Queued::Drop) dropped.swap(calls_);
     }
     ready_.notify_one();
     if (thread_.joinable()) thread_.join();
@@ -54,7 +59,12 @@ class CallWorker {
       std::function<void()> call = std::move(calls_.front());
       calls_.pop_front();
       lock.unlock();
-      call();
+      try {
+        call();
+      } catch (...) {
+        // A call reports its own errors; what escapes (out of memory) must not end the thread.
+      }
+      call = nullptr;  // what it holds is released here, on this thread
       lock.lock();
     }
   }

@@ -1,7 +1,8 @@
 // The only translation unit that includes websocketpp (it costs ~20 s and 1.5 GB to compile).
-// One thread runs Boost.Asio: it accepts, answers, and streams subscriptions from a timer, so
-// connection state needs no lock. The control loop is reached only through the dispatcher
-// (requests between ticks, watches for streams).
+// The network thread runs Boost.Asio: it accepts, checks requests, serves files and streams
+// subscriptions from a timer; it alone touches `peers` and sends. The call thread runs the
+// JSON-RPC calls and hands their replies back to it. The control loop is reached only through
+// the dispatcher (requests between ticks, watches for streams).
 #include "server.hpp"
 
 #include <sys/stat.h>
@@ -34,20 +35,26 @@ std::int64_t nowNs() {
       .count();
 }
 
+/// {"error": message}, the message kept to printable ASCII so that the JSON stays valid.
 std::string jsonMessage(const std::string& message) {
   std::string out = "{\"error\": \"";
   for (const char c : message) {
+    const auto u = static_cast<unsigned char>(c);
     if (c == '"' || c == '\\') out += '\\';
-    out += (static_cast<unsigned char>(c) < 0x20) ? ' ' : c;
+    out += (u < 0x20 || u >= 0x7f) ? '?' : c;
   }
   return out + "\"}";
 }
+
+/// Calls of one client queued or running at once; beyond, a busy error.
+constexpr int kCallsPerClient = 16;
 
 /// One WebSocket client.
 struct Peer {
   api::Client client;
   std::unique_ptr<api::Subscriptions> subscriptions;
-  WriteBudget budget{200.0, 400.0};
+  WriteBudget budget{0.0, 0.0};                 ///< set at open from the API options
+  std::atomic<int> calls{0};                    ///< queued or running on the call thread
   std::map<std::int64_t, std::string> pending;  ///< the newest update per subscription, unsent
   std::int64_t fullSinceNs = 0;
   bool dropping = false;  ///< disconnected for being stuck: no more work for it
@@ -66,7 +73,7 @@ struct Server::Impl {
   std::map<Hdl, std::shared_ptr<Peer>, std::owner_less<Hdl>> peers;
   WsServer::timer_ptr timer;
   std::atomic<bool> running{false};
-  std::vector<std::string> updates;  ///< scratch for the streaming timer
+  std::vector<std::pair<std::int64_t, std::string>> updates;  ///< scratch for the timer
   // Counters: written on the server's thread, read by stats().
   std::atomic<std::uint64_t> messagesSent{0}, bytesSent{0}, dropped{0}, stuck{0}, refused{0};
   std::atomic<std::uint64_t> clientCount{0};
@@ -89,7 +96,8 @@ struct Server::Impl {
   void serveHealth(const WsServer::connection_ptr& con);
   void scheduleStream();
   void stream();
-  void flush(const Hdl& hdl, Peer& peer, std::int64_t now);
+  bool flush(const Hdl& hdl, Peer& peer, std::int64_t now);
+  void reply(const Hdl& hdl, std::string text);
   void send(const Hdl& hdl, const std::string& text);
   bool refuse(const WsServer::connection_ptr& con, Status status, const std::string& message);
   bool takeHttpBudget(const std::string& remote);
@@ -114,7 +122,8 @@ void Server::Impl::setUp() {
   ws.set_validate_handler([this](const Hdl& h) { return validate(h); });
   ws.set_open_handler([this](const Hdl& h) { onOpen(h); });
   ws.set_close_handler([this](const Hdl& h) { onClose(h); });
-  ws.set_fail_handler([](const Hdl&) {});
+  // A handshake that fails after validate() must free its place too.
+  ws.set_fail_handler([this](const Hdl& h) { onClose(h); });
   ws.set_message_handler([this](const Hdl& h, const WsServer::message_ptr& m) { onMessage(h, m); });
   ws.set_http_handler([this](const Hdl& h) { onHttp(h); });
 }
@@ -149,8 +158,11 @@ bool Server::Impl::validate(const Hdl& hdl) {
   const std::size_t q = resource.find('?');
   bool authenticated = false;
   if (q != std::string::npos) {
-    if (const auto token = queryValue(resource.substr(q + 1), "token")) {
-      if (!dispatcher.tokenMatches(*token)) {
+    const std::string query = resource.substr(q + 1);
+    const bool given = ("&" + query).find("&token=") != std::string::npos;
+    const auto token = queryValue(query, "token");
+    if (given) {
+      if (!token || !dispatcher.tokenMatches(*token)) {
         return refuse(con, websocketpp::http::status_code::unauthorized, "wrong token");
       }
       authenticated = true;
@@ -176,8 +188,13 @@ void Server::Impl::onOpen(const Hdl& hdl) {
 }
 
 void Server::Impl::onClose(const Hdl& hdl) {
-  peers.erase(hdl);  // the subscriptions' watches stop here
+  const auto it = peers.find(hdl);
+  if (it == peers.end()) return;
+  std::shared_ptr<Peer> gone = std::move(it->second);
+  peers.erase(it);
   clientCount = peers.size();
+  // Stopping its watches waits for the loop: on the call thread, not on the one that streams.
+  if (!calls.post([gone]() mutable { gone.reset(); })) gone.reset();
 }
 
 void Server::Impl::onMessage(const Hdl& hdl, const WsServer::message_ptr& msg) {
@@ -189,15 +206,24 @@ void Server::Impl::onMessage(const Hdl& hdl, const WsServer::message_ptr& msg) {
         R"({"jsonrpc": "2.0", "error": {"code": -32600, "message": "binary frames are not JSON-RPC: send text"}, "id": null})");
     return;
   }
-  const bool queued = calls.post([this, hdl, peer = it->second, text = msg->get_payload()] {
-    const std::string reply = dispatcher.handle(text, peer->client);
-    if (!reply.empty()) send(hdl, reply);
+  const std::shared_ptr<Peer> peer = it->second;
+  const bool room = peer->calls.fetch_add(1) < kCallsPerClient;
+  const bool queued = room && calls.post([this, hdl, peer, request = msg->get_payload()] {
+    std::string answer = dispatcher.handle(request, peer->client);
+    --peer->calls;
+    if (!answer.empty()) reply(hdl, std::move(answer));
   });
   if (!queued) {
+    --peer->calls;
     send(
         hdl,
-        R"({"jsonrpc": "2.0", "error": {"code": -32009, "message": "the server has too many calls waiting: try again"}, "id": null})");
+        R"({"jsonrpc": "2.0", "error": {"code": -32009, "message": "too many calls waiting (16 per client, 1024 in all): try again"}, "id": null})");
   }
+}
+
+void Server::Impl::reply(const Hdl& hdl, std::string text) {
+  // Sent from the network thread, in order with everything else it sends.
+  boost::asio::post(ws.get_io_service(), [this, hdl, text = std::move(text)] { send(hdl, text); });
 }
 
 void Server::Impl::send(const Hdl& hdl, const std::string& text) {
@@ -329,48 +355,57 @@ void Server::Impl::scheduleStream() {
   const auto ms = static_cast<long>(std::max(1.0, options.streamTickSeconds * 1e3));
   timer = ws.set_timer(ms, [this](const websocketpp::lib::error_code& ec) {
     if (ec || !running) return;
-    stream();
+    try {
+      stream();
+    } catch (const std::exception&) {
+      // Out of memory building an update: skip this round; the next one retries.
+    }
     scheduleStream();
   });
 }
 
 void Server::Impl::stream() {
   const std::int64_t now = nowNs();
+  std::vector<Hdl> stuckPeers;
   for (auto& [hdl, peer] : peers) {
-    if (!peer->subscriptions || peer->dropping) continue;
-    updates.clear();
-    peer->subscriptions->poll(now, updates);
-    for (std::string& u : updates) {
-      // The subscription id is the first number after "subscription": keep the newest.
-      const std::size_t at = u.find("\"subscription\":");
-      const std::int64_t id = at == std::string::npos ? 0 : std::atoll(u.c_str() + at + 15);
-      auto& slot = peer->pending[id];
-      if (!slot.empty()) ++dropped;
-      slot = std::move(u);
+    if (peer->dropping) continue;
+    if (peer->subscriptions) {
+      updates.clear();
+      peer->subscriptions->poll(now, updates);
+      for (auto& [id, text] : updates) {
+        auto& slot = peer->pending[id];  // the newest per subscription
+        if (!slot.empty()) ++dropped;
+        slot = std::move(text);
+      }
     }
-    flush(hdl, *peer, now);
+    if (flush(hdl, *peer, now)) stuckPeers.push_back(hdl);
+  }
+  // Terminating calls onClose at once, which erases from `peers`: not while iterating it.
+  for (const Hdl& hdl : stuckPeers) {
+    websocketpp::lib::error_code ec;
+    const auto con = ws.get_con_from_hdl(hdl, ec);
+    if (!ec) con->terminate(websocketpp::error::make_error_code(websocketpp::error::general));
   }
 }
 
-void Server::Impl::flush(const Hdl& hdl, Peer& peer, std::int64_t now) {
-  if (peer.pending.empty()) return;
+bool Server::Impl::flush(const Hdl& hdl, Peer& peer, std::int64_t now) {
   websocketpp::lib::error_code ec;
   const auto con = ws.get_con_from_hdl(hdl, ec);
-  if (ec) return;
+  if (ec) return false;
+  // Checked for every client, streaming or not: replies fill a buffer too.
   if (con->get_buffered_amount() > options.sendBufferBytes) {
     if (peer.fullSinceNs == 0) peer.fullSinceNs = now;
-    if (static_cast<double>(now - peer.fullSinceNs) * 1e-9 > options.stuckSeconds) {
-      // A close frame would queue behind the full buffer: drop the connection at once.
-      ++stuck;
-      peer.pending.clear();
-      peer.dropping = true;
-      con->terminate(websocketpp::error::make_error_code(websocketpp::error::general));
-    }
-    return;
+    if (static_cast<double>(now - peer.fullSinceNs) * 1e-9 <= options.stuckSeconds) return false;
+    // A close frame would queue behind the full buffer: the connection is dropped at once.
+    ++stuck;
+    peer.pending.clear();
+    peer.dropping = true;
+    return true;
   }
   peer.fullSinceNs = 0;
   for (auto& [id, text] : peer.pending) send(hdl, text);
   peer.pending.clear();
+  return false;
 }
 
 Server::Server(api::Dispatcher& dispatcher, ServerOptions options)
@@ -400,13 +435,22 @@ void Server::start() {
   s.running = true;
   s.calls.start();
   s.scheduleStream();
-  s.thread = std::thread([&s] { s.ws.run(); });
+  s.thread = std::thread([&s] {
+    // A handler that throws ends run(); the server goes on serving the others.
+    for (;;) {
+      try {
+        s.ws.run();
+        return;
+      } catch (const std::exception&) {
+      }
+    }
+  });
 }
 
 void Server::stop() {
   Impl& s = *impl_;
   if (!s.running.exchange(false)) return;
-  s.calls.stop();  // its replies may still go out while the connections close
+  s.calls.stop(CallWorker::Queued::Drop);  // a queued step could take minutes
   boost::asio::post(s.ws.get_io_service(), [&s] {
     websocketpp::lib::error_code ec;
     s.ws.stop_listening(ec);
@@ -416,7 +460,7 @@ void Server::stop() {
     }
   });
   // Give the closes a moment, then end the loop whatever the clients do.
-  for (int i = 0; i < 100 && !s.peers.empty(); ++i) {
+  for (int i = 0; i < 100 && s.clientCount > 0; ++i) {
     std::this_thread::sleep_for(std::chrono::milliseconds(5));
   }
   s.ws.stop();

@@ -102,14 +102,17 @@ class SignalBase {
 
   /// Brings the signal up to date for time t (recomputes it and what it depends on if outdated).
   void refresh(Time t) {
-    if (hasCallback_ && (t != checked_ || checkedEpoch_ != detail::epoch() || !detail::g_caching)) {
+    if (hasCallback_ &&
+        (t != checked_ || checkedEpoch_ != detail::epoch() || !detail::g_caching || provisional_)) {
       refreshSlow(t);
     }
   }
   /// Like refresh(t), but assumes every dependency is already up to date for t (the scheduler
   /// calls signals in dependency order).
   void update(Time t) {
-    if (hasCallback_ && (t != checked_ || checkedEpoch_ != detail::epoch())) updateSlow(t);
+    if (hasCallback_ && (t != checked_ || checkedEpoch_ != detail::epoch() || provisional_)) {
+      updateSlow(t);
+    }
   }
   /// True when a read at time t would recompute this signal.
   bool isOutdated(Time t) const;
@@ -181,6 +184,8 @@ class SignalBase {
   bool due(Time t) const;
   bool dependencyChanged() const;
   bool needsRecompute() const;
+  /// Recomputes when due, else confirms a provisional value outside a scope.
+  void settle(Time t);
   void recompute(Time t);
   void checkNoCycle(const SignalBase& from) const;
   void detachFromSource();
