@@ -95,6 +95,23 @@ void Scheduler::setFault(const SignalBase* signal, const Entity* entity,
   }
 }
 
+void Scheduler::evaluate(Time t) {
+  const bool caching = cachingEnabled();
+  for (SignalBase* s : order_) {
+    try {
+      if (caching) {
+        s->update(t);
+      } else {
+        s->refresh(t);
+      }
+    } catch (const std::exception& e) {
+      const auto* err = dynamic_cast<const Error*>(&e);
+      throw Error(err != nullptr ? err->code() : ErrorCode::Internal,
+                  "signal " + s->fullName() + ": " + e.what());
+    }
+  }
+}
+
 bool Scheduler::tick(Time t, double period) noexcept {
   if (faulted_) return false;
   if (generation_ != pool_.generation()) {

@@ -136,6 +136,35 @@ TEST(Scheduler, ComponentErrorLatchesAFaultNamingTheSignal) {
   EXPECT_TRUE(sched.tick(1, 0.001)) << sched.fault();
 }
 
+TEST(Scheduler, EvaluateComputesTheNextTickAheadWithoutLatching) {
+  Factory factory;
+  registerPlugin(factory, "tutorial", &sot_plugin_register_tutorial);
+  Pool pool;
+  pool.create(factory, "InvertedPendulum", "IP");
+  pool.create(factory, "FeedbackController", "K");
+  pool.plug("IP.state", "K.state");
+  pool.plug("K.force", "IP.force");
+  pool.signal("K.gain").setValue(Value(Vector::Zero(3)));
+  Scheduler sched(pool);
+  sched.compile();
+  try {
+    sched.evaluate(0);
+    ADD_FAILURE() << "a gain of the wrong size must fail";
+  } catch (const Error& e) {
+    EXPECT_STREQ(e.what(), "signal K.force: gain has size 3 but state has size 4");
+    EXPECT_EQ(e.code(), ErrorCode::InvalidArgument);
+  }
+  EXPECT_FALSE(sched.faulted()) << "evaluate latches nothing";
+  pool.signal("K.gain").setValue(Value(Vector::Constant(4, 1.0)));
+  {
+    const ProvisionalScope ahead;
+    sched.evaluate(0);
+  }
+  const double ahead = pool.signal("K.force").peek().asDouble();
+  EXPECT_TRUE(sched.tick(0, 0.001)) << sched.fault();
+  EXPECT_EQ(pool.signal("K.force").peek().asDouble(), ahead) << "the tick computes the same";
+}
+
 TEST(Scheduler, LazyAndScheduledEvaluationAgree) {
   auto build = [](Pool& pool) {
     auto& c = add(pool, std::make_unique<test::Clock>("c", 0.5));

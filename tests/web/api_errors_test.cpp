@@ -1,5 +1,7 @@
 // Every error code, and hostile input over HTTP and WebSocket: after each case the loop still
 // ticks and the server still answers.
+#include <unistd.h>
+
 #include <cmath>
 
 #include "api_server_fixture.hpp"
@@ -155,6 +157,14 @@ TEST_F(ApiServer, HttpRefusalsAreStatusesWithAMessage) {
                            "/a/../../x", "/%00", "/..%2fCMakeLists.txt", "/nope.js"}) {
     EXPECT_EQ(http(port_, "GET", path).status, 404) << path;
   }
+  // A link inside the folder that points outside it is not followed.
+  const std::string link = std::string(SOT_TEST_SOURCE_DIR) + "/web/dashboard/outside-link.txt";
+  ::unlink(link.c_str());
+  ASSERT_EQ(::symlink((std::string(SOT_TEST_SOURCE_DIR) + "/CMakeLists.txt").c_str(), link.c_str()),
+            0);
+  const int linked = http(port_, "GET", "/outside-link.txt").status;
+  ::unlink(link.c_str());
+  EXPECT_EQ(linked, 404);
   const HttpResponse index = http(port_, "GET", "/");
   EXPECT_EQ(index.status, 200);
   EXPECT_EQ(index.headers.at("content-type"), "text/html; charset=utf-8");

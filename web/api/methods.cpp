@@ -141,25 +141,15 @@ Json signalGet(Runtime& rt, const Json& params) {
 /// are those the tick would compute, from the same inputs; it reuses them.
 template <class Undo>
 void rehearse(Graph& g, Time t, Undo&& undo) {
-  const SignalBase* at = nullptr;
   // Provisional: a second change before the tick is still seen by it.
   const ProvisionalScope provisional;
   try {
-    for (SignalBase* s : g.scheduler.schedule()) {
-      at = s;
-      if (cachingEnabled()) {
-        s->update(t);
-      } else {
-        s->refresh(t);
-      }
-    }
-  } catch (const std::exception& e) {
+    g.scheduler.evaluate(t);
+  } catch (const Error& e) {
     undo();
-    const std::string name = at != nullptr ? at->fullName() : std::string("?");
-    const auto* err = dynamic_cast<const Error*>(&e);
-    throw Error(err != nullptr ? err->code() : ErrorCode::Internal,
-                "refused, the graph is unchanged: the next tick would fail at signal " + name +
-                    ": " + e.what());
+    throw Error(
+        e.code(),
+        std::string("refused, the graph is unchanged: the next tick would fail at ") + e.what());
   }
 }
 

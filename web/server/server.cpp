@@ -6,9 +6,11 @@
 #include "server.hpp"
 
 #include <sys/stat.h>
+
 #include <api.hpp>
 #include <atomic>
 #include <chrono>
+#include <cstdlib>
 #include <fstream>
 #include <map>
 #include <sot/error.hpp>
@@ -44,6 +46,18 @@ std::string jsonMessage(const std::string& message) {
     out += (u < 0x20 || u >= 0x7f) ? '?' : c;
   }
   return out + "\"}";
+}
+
+/// Whether `file`, links resolved, is still inside `root`, links resolved: a link inside the
+/// dashboard's folder must not serve what lies outside it.
+bool insideRoot(const std::string& root, const std::string& file) {
+  char* realRoot = ::realpath(root.c_str(), nullptr);
+  char* realFile = ::realpath(file.c_str(), nullptr);
+  const bool inside = realRoot != nullptr && realFile != nullptr &&
+                      std::string(realFile).rfind(std::string(realRoot) + "/", 0) == 0;
+  std::free(realRoot);
+  std::free(realFile);
+  return inside;
 }
 
 /// Calls of one client queued or running at once; beyond, a busy error.
@@ -325,7 +339,8 @@ void Server::Impl::serveFile(const WsServer::connection_ptr& con, const std::str
   const auto file =
       options.staticDir.empty() ? std::nullopt : staticFilePath(options.staticDir, resource);
   struct stat info {};
-  if (!file || ::stat(file->c_str(), &info) != 0 || !S_ISREG(info.st_mode)) {
+  if (!file || !insideRoot(options.staticDir, *file) || ::stat(file->c_str(), &info) != 0 ||
+      !S_ISREG(info.st_mode)) {
     con->set_status(websocketpp::http::status_code::not_found);
     con->append_header("Content-Type", "application/json");
     con->set_body(jsonMessage("no such file: " + resource.substr(0, 200)));

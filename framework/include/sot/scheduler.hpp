@@ -36,6 +36,11 @@ class Scheduler {
   /// compute nothing) until clearFault() or compile(). Also false, computing nothing, when
   /// entities were added, removed or plugged through the pool since compile().
   bool tick(Time t, double period) noexcept;
+  /// Computes the schedule's signals for time t as tick(t) would, without the periodic
+  /// entities' ticks and without latching a fault: throws sot::Error naming the signal that
+  /// failed (with the failure's code). Called between two ticks inside a ProvisionalScope, it
+  /// rehearses the next tick (the API does, before accepting a change).
+  void evaluate(Time t);
   bool faulted() const { return faulted_; }
   /// True when entities were added, removed or plugged through the pool since compile().
   bool stale() const { return generation_ != pool_.generation(); }
