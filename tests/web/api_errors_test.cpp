@@ -176,6 +176,10 @@ TEST_F(ApiServer, HttpRefusalsAreStatusesWithAMessage) {
   EXPECT_EQ(head.status, 200);
   EXPECT_TRUE(head.body.empty());
   EXPECT_EQ(head.headers.at("content-length"), std::to_string(index.body.size()));
+  const HttpResponse headHealth = http(port_, "HEAD", "/health");
+  EXPECT_EQ(headHealth.status, 200);
+  EXPECT_TRUE(headHealth.body.empty());
+  EXPECT_EQ(http(port_, "HEAD", "/nope.js").body, "");
   const HttpResponse health = http(port_, "GET", "/health");
   EXPECT_EQ(health.status, 200);
   EXPECT_EQ(Json::parse(health.body)["status"], "ok");

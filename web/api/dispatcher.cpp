@@ -74,6 +74,9 @@ Json errorObject(const std::exception_ptr& error) {
     return {{"code", codeOf(e.code())},
             {"message", e.what()},
             {"data", {{"kind", errorCodeName(e.code())}}}};
+  } catch (const Json::parse_error& e) {
+    // Clients' text is parsed before any method runs: this is the server's own data.
+    return {{"code", kInternalError}, {"message", std::string("internal error: ") + e.what()}};
   } catch (const Json::exception& e) {
     return {{"code", kInvalidParams}, {"message", e.what()}};
   } catch (const std::exception& e) {

@@ -105,6 +105,7 @@ struct Server::Impl {
   void onClose(const Hdl& hdl);
   void onMessage(const Hdl& hdl, const WsServer::message_ptr& msg);
   void onHttp(const Hdl& hdl);
+  void route(const WsServer::connection_ptr& con);
   void serveRpc(const WsServer::connection_ptr& con);
   void serveFile(const WsServer::connection_ptr& con, const std::string& path);
   void serveHealth(const WsServer::connection_ptr& con);
@@ -250,6 +251,16 @@ void Server::Impl::send(const Hdl& hdl, const std::string& text) {
 
 void Server::Impl::onHttp(const Hdl& hdl) {
   const auto con = ws.get_con_from_hdl(hdl);
+  route(con);
+  // HEAD: the headers of the GET, its length included, without the body.
+  if (con->get_request().get_method() == "HEAD" && !con->get_response().get_body().empty()) {
+    const std::string length = std::to_string(con->get_response().get_body().size());
+    con->set_body("");
+    con->replace_header("Content-Length", length);
+  }
+}
+
+void Server::Impl::route(const WsServer::connection_ptr& con) {
   con->append_header("X-Content-Type-Options", "nosniff");
   if (!origins.hostAllowed(con->get_request_header("Host"))) {
     refuse(con, websocketpp::http::status_code::forbidden, "Host header is not this server's");
