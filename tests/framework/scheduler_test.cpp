@@ -115,17 +115,27 @@ TEST(Scheduler, RefusesToTickAStaleSchedule) {
   EXPECT_TRUE(sched.tick(1, 0.001));
 }
 
-TEST(Scheduler, ComponentErrorLatchesAFaultNamingTheSignal) {
+/// The tutorial's pendulum and controller, plugged, with a gain of the wrong size (3 for a
+/// state of 4): compiles, and fails at its first computation.
+struct MisconfiguredPendulum {
+  MisconfiguredPendulum() {
+    registerPlugin(factory, "tutorial", &sot_plugin_register_tutorial);
+    pool.create(factory, "InvertedPendulum", "IP");
+    pool.create(factory, "FeedbackController", "K");
+    pool.plug("IP.state", "K.state");
+    pool.plug("K.force", "IP.force");
+    pool.signal("K.gain").setValue(Value(Vector::Zero(3)));
+    sched.compile();
+  }
   Factory factory;
-  registerPlugin(factory, "tutorial", &sot_plugin_register_tutorial);
   Pool pool;
-  pool.create(factory, "InvertedPendulum", "IP");
-  pool.create(factory, "FeedbackController", "K");
-  pool.plug("IP.state", "K.state");
-  pool.plug("K.force", "IP.force");
-  pool.signal("K.gain").setValue(Value(Vector::Zero(3)));
-  Scheduler sched(pool);
-  sched.compile();
+  Scheduler sched{pool};
+};
+
+TEST(Scheduler, ComponentErrorLatchesAFaultNamingTheSignal) {
+  MisconfiguredPendulum p;
+  Pool& pool = p.pool;
+  Scheduler& sched = p.sched;
   EXPECT_FALSE(sched.tick(0, 0.001));
   EXPECT_STREQ(sched.fault(), "signal K.force: gain has size 3 but state has size 4");
   // Latched: a repaired graph still computes nothing until the fault is cleared.
@@ -137,16 +147,9 @@ TEST(Scheduler, ComponentErrorLatchesAFaultNamingTheSignal) {
 }
 
 TEST(Scheduler, EvaluateComputesTheNextTickAheadWithoutLatching) {
-  Factory factory;
-  registerPlugin(factory, "tutorial", &sot_plugin_register_tutorial);
-  Pool pool;
-  pool.create(factory, "InvertedPendulum", "IP");
-  pool.create(factory, "FeedbackController", "K");
-  pool.plug("IP.state", "K.state");
-  pool.plug("K.force", "IP.force");
-  pool.signal("K.gain").setValue(Value(Vector::Zero(3)));
-  Scheduler sched(pool);
-  sched.compile();
+  MisconfiguredPendulum p;
+  Pool& pool = p.pool;
+  Scheduler& sched = p.sched;
   try {
     sched.evaluate(0);
     ADD_FAILURE() << "a gain of the wrong size must fail";
