@@ -95,13 +95,17 @@ void HierarchicalSolver::factorActiveHard() {
   // basis, so no move puts them all on their bounds, and a least-squares compromise could
   // push one beyond its other bound. Keep only the rows on their bounds at x, where the
   // move is zero.
-  for (std::size_t i = 0; i < hard_.size(); ++i) {
-    HardRow& r = hard_[i];
-    if (r.side == 0) continue;
-    const double ax = hardA_.row(static_cast<Index>(i)).dot(x_);
-    if (std::abs(ax - bound(r)) > kBoundTolerance) r.side = 0;
-  }
+  releaseHardRowsOffBound();
   factorWorkingSet();
+}
+
+void HierarchicalSolver::releaseHardRowsOffBound() {
+  const auto hn = static_cast<Index>(hard_.size());
+  if (hn > 0) hardAx_.head(hn).noalias() = hardA_.topRows(hn) * x_;
+  for (Index i = 0; i < hn; ++i) {
+    HardRow& h = hard_[static_cast<std::size_t>(i)];
+    if (h.side != 0 && std::abs(hardAx_(i) - bound(h)) > kBoundTolerance) h.side = 0;
+  }
 }
 
 bool HierarchicalSolver::factorWorkingSet() {
@@ -231,11 +235,7 @@ bool HierarchicalSolver::lineSearch(int k, const Level* level) {
     states_[static_cast<std::size_t>(k)].side[static_cast<std::size_t>(ownPick)] = side;
   }
   // A short step leaves warm-started hard rows off their bounds: they leave the working set.
-  if (hn > 0) hardAx_.head(hn).noalias() = hardA_.topRows(hn) * x_;
-  for (Index i = 0; i < hn; ++i) {
-    HardRow& h = hard_[static_cast<std::size_t>(i)];
-    if (h.side != 0 && std::abs(hardAx_(i) - bound(h)) > kBoundTolerance) h.side = 0;
-  }
+  releaseHardRowsOffBound();
   return true;
 }
 

@@ -139,6 +139,8 @@ class HierarchicalSolver {
   /// Factors the working set's hard rows and moves xp_ onto their bounds; false when that
   /// move leaves one off its bound.
   bool factorWorkingSet();
+  /// Hard rows of the working set that x leaves off their bound leave it.
+  void releaseHardRowsOffBound();
   void objectiveStep(int k, const Level* level, const Vector& target);
   bool lineSearch(int k, const Level* level);
   bool releaseWorst(int k, const Level* level, const Vector& target);
