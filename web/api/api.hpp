@@ -70,6 +70,7 @@ class Subscriptions {
   /// A new subscription; throws sot::Error naming the signal at fault or the limit reached.
   std::int64_t add(const std::vector<std::string>& signals, double rateHz);
   bool remove(std::int64_t id);
+  bool empty() const;
 
   /// Appends the notifications due at `nowNs` (steady clock), each as (subscription, JSON
   /// text): one per subscription whose period has elapsed and whose signals have a newer tick.

@@ -92,6 +92,11 @@ bool Subscriptions::remove(std::int64_t id) {
   return true;
 }
 
+bool Subscriptions::empty() const {
+  const std::lock_guard<std::mutex> lock(mutex_);
+  return entries_.empty();
+}
+
 void Subscriptions::poll(std::int64_t nowNs,
                          std::vector<std::pair<std::int64_t, std::string>>& out) {
   const std::lock_guard<std::mutex> lock(mutex_);

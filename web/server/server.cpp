@@ -87,6 +87,7 @@ struct Server::Impl {
   std::map<Hdl, std::shared_ptr<Peer>, std::owner_less<Hdl>> peers;
   WsServer::timer_ptr timer;
   std::atomic<bool> running{false};
+  bool streaming = false;  ///< some client has a subscription (network thread only)
   std::vector<std::pair<std::int64_t, std::string>> updates;  ///< scratch for the timer
   // Counters: written on the server's thread, read by stats().
   std::atomic<std::uint64_t> messagesSent{0}, bytesSent{0}, dropped{0}, stuck{0}, refused{0};
@@ -378,7 +379,9 @@ void Server::Impl::serveFile(const WsServer::connection_ptr& con, const std::str
 }
 
 void Server::Impl::scheduleStream() {
-  const auto ms = static_cast<long>(std::max(1.0, options.streamTickSeconds * 1e3));
+  // Every period while something streams; ten times slower when only the stuck check runs.
+  const double seconds = streaming ? options.streamTickSeconds : 10.0 * options.streamTickSeconds;
+  const auto ms = static_cast<long>(std::max(1.0, seconds * 1e3));
   timer = ws.set_timer(ms, [this](const websocketpp::lib::error_code& ec) {
     if (ec || !running) return;
     try {
@@ -393,9 +396,11 @@ void Server::Impl::scheduleStream() {
 void Server::Impl::stream() {
   const std::int64_t now = nowNs();
   std::vector<Hdl> stuckPeers;
+  streaming = false;
   for (auto& [hdl, peer] : peers) {
     if (peer->dropping) continue;
-    if (peer->subscriptions) {
+    if (peer->subscriptions && !peer->subscriptions->empty()) {
+      streaming = true;
       updates.clear();
       peer->subscriptions->poll(now, updates);
       for (auto& [id, text] : updates) {
