@@ -3,6 +3,7 @@
 
 #include <boost/asio/ip/tcp.hpp>
 #include <chrono>
+#include <cstdlib>
 #include <nlohmann/json.hpp>
 #include <thread>
 
@@ -50,6 +51,10 @@ TEST(SotCall, RunServesTheApiAndCallUsesIt) {
   EXPECT_EQ(missing.exitCode, 1);
   EXPECT_NE(missing.err.find("ghost"), std::string::npos);
   EXPECT_EQ(sot({"call", "--url", url, "runtime.info", "[1]"}).exitCode, 64);
+  setenv("SOT_URL", url.c_str(), 1);
+  const auto byEnv = sot({"call", "runtime.info"});
+  unsetenv("SOT_URL");
+  EXPECT_EQ(byEnv.exitCode, 0) << "the server from SOT_URL: " << byEnv.err;
   EXPECT_EQ(sot({"call", "--url", "ftp://x", "runtime.info"}).exitCode, 64);
   server.join();
   EXPECT_EQ(run.exitCode, 0) << run.err;

@@ -4,6 +4,7 @@
 #include <boost/asio/read.hpp>
 #include <boost/asio/write.hpp>
 #include <cstdio>
+#include <cstdlib>
 #include <nlohmann/json.hpp>
 #include <string>
 
@@ -18,7 +19,8 @@ const char* const kCallHelp =
 
 Makes one JSON-RPC call to a running `sot run` (docs/protocol.md) over HTTP POST /rpc and
 prints its result as JSON. The token (printed by `sot run`) is needed for writes, and for every
-call when the server is not bound to loopback; $SOT_TOKEN is used when --token is not given.
+call when the server is not bound to loopback; $SOT_TOKEN is used when --token is not given,
+and $SOT_URL when --url is not.
 
 Exit 0 on success, 1 when the call fails (its error on stderr: code and message), 64 on a wrong
 command line.
@@ -100,7 +102,8 @@ int callCommand(const std::vector<std::string>& args) {
     const std::string token = o.has("token") ? o.get("token") : (env ? env : "");
     const nlohmann::json request = {
         {"jsonrpc", "2.0"}, {"method", o.positional[0]}, {"params", params}, {"id", 1}};
-    const Url url = parseUrl(o.get("url", "http://127.0.0.1:8080"));
+    const char* envUrl = std::getenv("SOT_URL");
+    const Url url = parseUrl(o.get("url", envUrl != nullptr ? envUrl : "http://127.0.0.1:8080"));
     std::string body;
     try {
       body = post(url, request.dump(), token);

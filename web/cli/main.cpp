@@ -11,7 +11,7 @@ const char* const kHelp = R"(usage: sot COMMAND [ARGS]
 Whole-body robot control: load a deployment descriptor, run its control loop, check it, draw it.
 
 commands:
-  run DEPLOYMENT.json [--port P] [--bind ADDR] [--token T] [--paused]
+  run DEPLOYMENT.json [--port P] [--bind ADDR] [--token T] [--paused] [--print SIGS]
                                           run in real time until interrupted (Ctrl-C), serving
                                           the API and the dashboard
   run DEPLOYMENT.json --ticks N [--print ENT.SIG[,ENT.SIG...]]
@@ -38,6 +38,7 @@ environment:
   SOT_PLUGIN_PATH    colon-separated folders searched for plugins before the built-in one
   SOT_PROJECT_ROOT   where relative paths resolve when not found beside the descriptor
   SOT_TOKEN          the token `sot call` sends when --token is not given
+  SOT_URL            the server `sot call` calls when --url is not given
 )";
 
 constexpr int kUnknown = -1;
