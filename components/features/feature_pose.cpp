@@ -17,34 +17,38 @@ Homogeneous FeaturePose::relative(Time t) {
 }
 
 void FeaturePose::computeError(Vector& e, Time t) {
-  PoseError pe;
-  poseError(relative(t), reference_(t), pe, false);
-  selectEntries(selec_.at(t), pe.error, e);
+  ab_ = relative(t);
+  poseError(ab_, reference_(t), pe_, true);
+  selectEntries(selec_.at(t), pe_.error, e);
 }
 
 void FeaturePose::computeJacobian(Matrix& j, Time t) {
+  error_(t);  // refreshes ab_ and pe_
   const Matrix& ja = jqA_(t);
   const Matrix& jb = jqB_(t);
   checkShape(jqA_, ja, 6, ja.cols());
   checkShape(jqB_, jb, 6, ja.cols());
-  const Homogeneous ab = relative(t);
-  PoseError pe;
-  poseError(ab, reference_(t), pe, true);
   // A body twist xi_a of A moves aMb by exp(-xi_a) on the left, which is exp(-Ad(bMa) xi_a)
   // on the right: the relative twist in B is JqB v - Ad(bMa) JqA v.
-  const Matrix3 rba = ab.topLeftCorner<3, 3>().transpose();
-  const Matrix6 throughA = pe.dCurrent * adjoint(rba, -rba * ab.topRightCorner<3, 1>());
-  selectColumns<6>(selec_.at(t), ja.cols(), j, [&](Eigen::Index c) -> Vector6 {
-    return pe.dCurrent * jb.block<6, 1>(0, c) - throughA * ja.block<6, 1>(0, c);
-  });
+  const Matrix3 rba = ab_.topLeftCorner<3, 3>().transpose();
+  const Matrix6 throughA = pe_.dCurrent * adjoint(rba, -rba * ab_.topRightCorner<3, 1>());
+  // The selected rows of both maps, then two products: nothing column by column.
+  const Selection s = selec_.at(t);
+  Eigen::Matrix<double, Eigen::Dynamic, 6, 0, 6, 6> rowsB(s.count, 6), rowsA(s.count, 6);
+  for (int i = 0; i < s.count; ++i) {
+    rowsB.row(i) = pe_.dCurrent.row(s.rows[i]);
+    rowsA.row(i) = throughA.row(s.rows[i]);
+  }
+  j.resize(s.count, ja.cols());
+  j.noalias() = rowsB * jb;
+  j.noalias() -= rowsA * ja;
 }
 
 void FeaturePose::computeErrordot(Vector& d, Time t) {
+  error_(t);
   const Vector& vref = referenceVelocity_(t);
   checkSize(referenceVelocity_, vref, 6);
-  PoseError pe;
-  poseError(relative(t), reference_(t), pe, true);
-  const Vector6 full = pe.dDesired * vref.head<6>();
+  const Vector6 full = pe_.dDesired * vref.head<6>();
   selectEntries(selec_.at(t), full, d);
 }
 

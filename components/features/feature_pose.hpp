@@ -3,6 +3,7 @@
 #include <sot/entity.hpp>
 
 #include "feature_support.hpp"
+#include "lie.hpp"
 
 namespace sot::features {
 
@@ -24,6 +25,10 @@ class FeaturePose : public Entity {
   void computeJacobian(Matrix& j, Time t);
   void computeErrordot(Vector& d, Time t);
 
+  /// aMb and its pose error with derivatives, computed with `error` and read by the other
+  /// outputs, which depend on `error` for that.
+  Homogeneous ab_ = Homogeneous::Identity();
+  PoseError pe_;
   Input<Homogeneous> positionA_{this, "positionA"};
   Input<Matrix> jqA_{this, "JqA", Shape{6, -1}};
   Input<Homogeneous> positionB_{this, "positionB"};
@@ -38,11 +43,11 @@ class FeaturePose : public Entity {
   Output<Matrix> jacobian_{this,
                            "jacobian",
                            [this](Matrix& j, Time t) { computeJacobian(j, t); },
-                           {&positionA_, &jqA_, &positionB_, &jqB_, &reference_, &selec_}};
+                           {&error_, &jqA_, &jqB_, &selec_}};
   Output<Vector> errordot_{this,
                            "errordot",
                            [this](Vector& d, Time t) { computeErrordot(d, t); },
-                           {&positionA_, &positionB_, &reference_, &referenceVelocity_, &selec_}};
+                           {&error_, &referenceVelocity_, &selec_}};
 };
 
 }  // namespace sot::features

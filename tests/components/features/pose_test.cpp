@@ -2,6 +2,7 @@
 // intermediate link). Its Jacobian against central differences, with a fixed base and with a
 // free flyer (whose motion moves A and B alike, so the relative pose, and those columns, must
 // not change); the error against its definition; errordot from a moving reference.
+#include <cmath>
 #include "feature_fixture.hpp"
 
 namespace sot::features::test {
@@ -70,6 +71,27 @@ TEST_F(FeatureTest, PoseErrorIsThatOfBInAAgainstTheReference) {
   EXPECT_LT((vec(f, "error") - expected).norm(), 1e-12);
   set(f, "selec", Value("000111"));
   EXPECT_LT((vec(f, "error") - expected.tail<3>()).norm(), 1e-12);
+}
+
+TEST_F(FeatureTest, PoseSelectionKeepsTheJacobiansRowsInOrder) {
+  Entity& f = make("FeaturePose", "f");
+  set(f, "positionA", Value(Homogeneous(poseFrom(0.4, {1, 0, 1}, {0.5, 0, 1}).matrix())));
+  set(f, "positionB", Value(Homogeneous(poseFrom(-1.2, {0, 1, 1}, {0.2, 0.3, 0.4}).matrix())));
+  set(f, "reference", Value(Homogeneous(poseFrom(2.0, {1, 1, 0}, {0, 0.1, 0}).matrix())));
+  Matrix ja(6, 5), jb(6, 5);
+  for (Eigen::Index i = 0; i < ja.size(); ++i) {
+    ja.data()[i] = std::sin(1.0 + static_cast<double>(i));
+    jb.data()[i] = std::cos(2.0 * static_cast<double>(i));
+  }
+  set(f, "JqA", Value(ja));
+  set(f, "JqB", Value(jb));
+  const Matrix full = mat(f, "jacobian");
+  ASSERT_EQ(full.rows(), 6);
+  set(f, "selec", Value("101011"));
+  const Matrix part = mat(f, "jacobian");
+  ASSERT_EQ(part.rows(), 4);
+  const int rows[] = {0, 2, 4, 5};
+  for (int i = 0; i < 4; ++i) EXPECT_LT((part.row(i) - full.row(rows[i])).norm(), 1e-14) << i;
 }
 
 TEST_F(FeatureTest, PoseErrordotFollowsAMovingReference) {
