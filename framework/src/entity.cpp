@@ -4,6 +4,7 @@
 #include <sstream>
 
 #include "sot/error.hpp"
+#include "sot/pool.hpp"
 
 namespace sot {
 
@@ -27,11 +28,13 @@ void Entity::addSignal(SignalBase& s) {
                 "entity " + name_ + ": signal '" + s.name() + "' is declared twice");
   }
   signals_.push_back(&s);
+  if (pool_ != nullptr) ++pool_->signalChanges_;
 }
 
 void Entity::removeSignal(SignalBase& s) {
   signals_.erase(std::remove(signals_.begin(), signals_.end(), &s), signals_.end());
   tickSignals_.erase(std::remove(tickSignals_.begin(), tickSignals_.end(), &s), tickSignals_.end());
+  if (pool_ != nullptr) ++pool_->signalChanges_;
 }
 
 SignalBase* Entity::findSignal(const std::string& name) const {

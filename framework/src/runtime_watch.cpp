@@ -127,11 +127,15 @@ void Runtime::pruneWatches() {
 
 void Runtime::publishWatches() noexcept {
   const double time = static_cast<double>(tick_) * period_;
-  // Entities leave the graph only through its pool, which counts every change: look the
+  // Entities leave the graph only through its pool, which counts every change, and their
+  // signals come and go (a SOT's push and remove) with the pool counting those too: look the
   // signals up again only after one (or after a graph replacement).
   const std::uint64_t generation = graph_->pool.generation();
-  watchesStale_ = watchesStale_ || generation != boundGeneration_;
+  const std::uint64_t signalChanges = graph_->pool.signalChanges();
+  watchesStale_ =
+      watchesStale_ || generation != boundGeneration_ || signalChanges != boundSignalChanges_;
   boundGeneration_ = generation;
+  boundSignalChanges_ = signalChanges;
   for (const std::shared_ptr<SignalWatch>& w : watches_) {
     // Only the runtime holds it, so nobody can read it any more. Freeing it here would be heap
     // work on the tick path: pruneWatches() drops it in the next watch request.

@@ -224,6 +224,44 @@ TEST(rt_runtime_snapshot, SignalsRemovedByARequestReadAsMissing) {
   EXPECT_TRUE(s.values[1].isNone());
 }
 
+/// An entity that adds and removes one of its own signals at run time, as a SOT's push and
+/// remove do with their managed inputs.
+class Sockets : public Entity {
+ public:
+  explicit Sockets(const std::string& name) : Entity(name) {}
+  void open(double value) {
+    extra_ = std::make_unique<Input<double>>(this, "extra");
+    extra_->setValue(Value(value));
+  }
+  void close() { extra_.reset(); }
+
+ private:
+  std::unique_ptr<Input<double>> extra_;
+};
+
+TEST(rt_runtime_snapshot, SignalsTheirEntityRemovesReadAsMissingThenBack) {
+  std::unique_ptr<Graph> graph = makePendulumGraph(kPeriod, tilted(0.1));
+  auto& sockets = addEntity<Sockets>(*graph, "S");
+  sockets.open(2.5);
+  graph->scheduler.compile();
+  Runtime rt(std::move(graph));
+  const std::shared_ptr<const SignalWatch> watch = rt.watch({"IP.state", "S.extra"});
+  ASSERT_TRUE(rt.runBatch(2));
+  EXPECT_EQ(watch->read().values[1].asDouble(), 2.5);
+  // The signal is destroyed: the watch must not read it through its old pointer (it crashed so).
+  rt.execute([&](Graph&) { sockets.close(); });
+  ASSERT_TRUE(rt.runBatch(2));
+  SignalSnapshot s = watch->read();
+  EXPECT_EQ(s.tick, 4);
+  EXPECT_EQ(s.present, (std::vector<bool>{true, false}));
+  EXPECT_TRUE(s.values[1].isNone());
+  rt.execute([&](Graph&) { sockets.open(-1.0); });
+  ASSERT_TRUE(rt.runBatch(1));
+  watch->read(s);
+  EXPECT_EQ(s.present, (std::vector<bool>{true, true}));
+  EXPECT_EQ(s.values[1].asDouble(), -1.0);
+}
+
 TEST(rt_runtime_snapshot, ReplacingGraphsWhileReadersReadIsSafe) {
   Runtime rt(makePendulumGraph(kPeriod, tilted(0.1)));
   const std::shared_ptr<const SignalWatch> watch = rt.watch({"IP.state", "K.force"});

@@ -38,6 +38,9 @@ class Pool {
   /// Incremented by every change made through the pool (add, remove, clear, plug), so that a
   /// compiled schedule can tell it is stale.
   std::uint64_t generation() const { return generation_; }
+  /// Incremented whenever an entity of the pool adds or removes a signal after its creation (a
+  /// SOT's push and remove do), so that whoever holds signal pointers can look them up again.
+  std::uint64_t signalChanges() const { return signalChanges_; }
 
   /// In creation order.
   const std::vector<Entity*>& entities() const { return order_; }
@@ -47,9 +50,12 @@ class Pool {
   static void checkName(const std::string& name);
 
  private:
+  // Declared first so that it outlives the entities, whose signals count their removal here.
+  std::uint64_t signalChanges_ = 0;
   std::map<std::string, std::unique_ptr<Entity>> byName_;
   std::vector<Entity*> order_;
   std::uint64_t generation_ = 0;
+  friend class Entity;
 };
 
 }  // namespace sot

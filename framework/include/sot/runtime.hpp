@@ -337,6 +337,7 @@ class Runtime {
   /// their signals up: look them up again by name before dereferencing any.
   bool watchesStale_ = false;
   std::uint64_t boundGeneration_ = 0;
+  std::uint64_t boundSignalChanges_ = 0;
 };
 
 template <class F>
