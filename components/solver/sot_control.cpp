@@ -121,6 +121,7 @@ void Sot::computeControl(Vector& u, Time t) {
   if (follow && !q0.allFinite()) throw Error(ErrorCode::InvalidArgument, "q0 is not finite");
   solver_.options().damping = mu;
   u = solver_.solve(levels_, follow ? &q0 : nullptr);
+  publishReports(t);
 }
 
 }  // namespace sot::solver

@@ -33,7 +33,7 @@ Sot::Sot(const std::string& name)
       limitsActive_(this, "limitsActive",
                     [this](std::int64_t& n, Time t) {
                       control_(t);
-                      n = limited_ && !solver_.reports().empty() ? solver_.reports()[0].active : 0;
+                      n = limitsActiveNow();
                     },
                     {&control_}) {
   stackChanged();
@@ -192,6 +192,10 @@ const LevelReport* Sot::taskReport(std::size_t i) const {
 
 void Sot::fillReports(Vector& out, Time t, double (*field)(const LevelReport&)) {
   control_(t);
+  copyReports(out, field);
+}
+
+void Sot::copyReports(Vector& out, double (*field)(const LevelReport&)) const {
   out.resize(static_cast<Eigen::Index>(stack_.size()));
   for (std::size_t i = 0; i < stack_.size(); ++i) {
     const LevelReport* r = taskReport(i);
@@ -201,6 +205,10 @@ void Sot::fillReports(Vector& out, Time t, double (*field)(const LevelReport&)) 
 
 std::int64_t Sot::computeStatus(Time t) {
   control_(t);
+  return statusFlags();
+}
+
+std::int64_t Sot::statusFlags() const {
   std::int64_t flags = 0;
   for (std::size_t i = 0; i < stack_.size(); ++i) {
     const LevelReport* r = taskReport(i);
@@ -214,6 +222,23 @@ std::int64_t Sot::computeStatus(Time t) {
     if (!limits.converged) flags |= 2;
   }
   return flags;
+}
+
+void Sot::publishReports(Time t) {
+  copyReports(residuals_.mutableValue(), &residualOf);
+  residuals_.commit(t);
+  copyReports(ranks_.mutableValue(), &rankOf);
+  ranks_.commit(t);
+  copyReports(active_.mutableValue(), &activeOf);
+  active_.commit(t);
+  status_.mutableValue() = statusFlags();
+  status_.commit(t);
+  limitsActive_.mutableValue() = limitsActiveNow();
+  limitsActive_.commit(t);
+}
+
+std::int64_t Sot::limitsActiveNow() const {
+  return limited_ && !solver_.reports().empty() ? solver_.reports()[0].active : 0;
 }
 
 std::string Sot::display() const {

@@ -61,7 +61,13 @@ class Sot : public Entity {
   /// The report of task i of the last solve, null when there is none.
   const LevelReport* taskReport(std::size_t i) const;
   void fillReports(Vector& out, Time t, double (*field)(const LevelReport&));
+  void copyReports(Vector& out, double (*field)(const LevelReport&)) const;
   std::int64_t computeStatus(Time t);
+  std::int64_t statusFlags() const;
+  std::int64_t limitsActiveNow() const;
+  /// Writes the report outputs with every solve, so that they stream with the control (a
+  /// subscription computes nothing) at no cost beyond a copy.
+  void publishReports(Time t);
   std::string display() const;
 
   Eigen::Index nv_ = 0;

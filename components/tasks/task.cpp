@@ -57,6 +57,8 @@ void Task::computeTask(Vector& task, Time t) {
   } else {
     task = -gain * e;
   }
+  // The norm goes with the task, so that it streams without being scheduled.
+  errorNorm_.write(e.norm(), t);
 }
 
 }  // namespace sot::tasks

@@ -73,6 +73,25 @@ TEST_F(SotTest, TheStackParamIsSolvedInPriorityOrder) {
   EXPECT_TRUE(g->pool.signal("sot.task:t2").managed());
 }
 
+TEST_F(SotTest, TheReportsAreWrittenWithEverySolve) {
+  // Only the control is scheduled: the reports must be current without being read, so that a
+  // subscription (which computes nothing) streams them.
+  auto g = loader_.loadText(R"({"name": "s", "plugins": ["solver", "solvertest"],
+    "entities": [{"name": "t1", "type": "TestTask"}, {"name": "t3", "type": "TestTask"},
+                 {"name": "sot", "type": "SOT", "params": {"dimension": 3, "stack": ["t1", "t3"]}}],
+    "set": {"t1.J": [[1, 0, 0]], "t1.b": [0.5], "t3.J": [[1, 0, 0]], "t3.b": [3]},
+    "evaluate": ["sot.control"]})",
+                            "s.json", "");
+  tick(*g, 7);
+  for (const char* name : {"sot.residuals", "sot.ranks", "sot.active", "sot.status"}) {
+    EXPECT_EQ(g->pool.signal(name).time(), 7) << name;
+  }
+  // t3 (x0 = 3) conflicts with t1 (x0 = 0.5) and is left 2.5 away, rank 0, not met.
+  EXPECT_EQ(g->pool.signal("sot.residuals").peek().asVector(), Vector(Eigen::Vector2d(0, 2.5)));
+  EXPECT_EQ(g->pool.signal("sot.ranks").peek().asVector(), Vector(Eigen::Vector2d(1, 0)));
+  EXPECT_EQ(g->pool.signal("sot.status").peek().asInt(), 1);
+}
+
 TEST_F(SotTest, CommandsEditTheStack) {
   auto g = load(R"({"dimension": 3})");
   Entity& sot = g->pool.entity("sot");

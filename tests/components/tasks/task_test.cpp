@@ -54,6 +54,9 @@ TEST_F(TaskTest, TaskIsMinusGainTimesErrorAndErrorNormIsItsNorm) {
   for (int i = 0; i < 5; ++i) EXPECT_EQ(task[i], -2.5 * e[i]) << i;
   double squares = 0;
   for (int i = 0; i < 5; ++i) squares += e[i] * e[i];
+  // The norm is written with the task: current before anybody reads it.
+  EXPECT_EQ(pool_.signal("T.errorNorm").time(), 0);
+  EXPECT_DOUBLE_EQ(pool_.signal("T.errorNorm").peek().asDouble(), std::sqrt(squares));
   EXPECT_DOUBLE_EQ(num("T.errorNorm", 0), std::sqrt(squares));
   // The default gain is 1.
   create("Task", "U").call("add", {Value("f1")});
