@@ -99,6 +99,8 @@ Dynamic::Dynamic(const std::string& name)
   });
   addCommand("getDimension", "Size of q and v (nv)",
              [this] { return static_cast<std::int64_t>(model_->nv); });
+  addCommand("getUrdf", "The URDF text the model was read from (for viewers)",
+             [this] { return urdfText_; });
   addCommand("displayModel", "Bodies, joints and frames of the model",
              [this] { return displayModel(); });
 }
@@ -118,7 +120,8 @@ void Dynamic::configure(const Params& params) {
   ModelOptions o;
   o.floatingBase = params.getBool("floating_base");
   const std::string urdf = params.getString("urdf");
-  model_ = std::make_shared<const RobotModel>(loadUrdfFile(urdf, o));
+  urdfText_ = readUrdfFile(urdf);
+  model_ = std::make_shared<const RobotModel>(parseUrdf(urdfText_, urdf, o));
   engine_ = makeEngine(model_, urdf);
   zero_ = Vector::Zero(model_->nv);
   tau_ = Vector::Zero(model_->nv);

@@ -3,6 +3,7 @@
 #include <map>
 #include <memory>
 #include <sot/entity.hpp>
+#include <string>
 
 #include "engine.hpp"
 
@@ -43,6 +44,7 @@ class Dynamic : public Entity {
   std::string displayModel() const;
 
   std::shared_ptr<const RobotModel> model_;
+  std::string urdfText_;
   std::unique_ptr<Engine> engine_;
   Vector zero_;
   Vector tau_;

@@ -376,12 +376,16 @@ RobotModel parseUrdf(const std::string& xml, const std::string& label,
   return m;
 }
 
-RobotModel loadUrdfFile(const std::string& path, const ModelOptions& options) {
+std::string readUrdfFile(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw Error(ErrorCode::NotFound, path + ": cannot read the URDF file");
   std::stringstream text;
   text << in.rdbuf();
-  return parseUrdf(text.str(), path, options);
+  return text.str();
+}
+
+RobotModel loadUrdfFile(const std::string& path, const ModelOptions& options) {
+  return parseUrdf(readUrdfFile(path), path, options);
 }
 
 }  // namespace sot::dynamics

@@ -89,6 +89,8 @@ struct RobotModel {
 /// Reads and validates a URDF. Throws sot::Error (InvalidArgument) listing every problem, each
 /// naming the link or joint and the value at fault.
 RobotModel loadUrdfFile(const std::string& path, const ModelOptions& options = {});
+// The text of a URDF file; throws NotFound naming the path.
+std::string readUrdfFile(const std::string& path);
 RobotModel parseUrdf(const std::string& xml, const std::string& label,
                      const ModelOptions& options = {});
 

@@ -1,6 +1,7 @@
 #include "serve.hpp"
 
 #include <api.hpp>
+#include <cctype>
 #include <cstdio>
 #include <http_rules.hpp>
 #include <random>
@@ -36,6 +37,21 @@ int portFrom(const Options& o) {
   return port;
 }
 
+std::string percentEncode(const std::string& text) {
+  std::string out;
+  for (const char c : text) {
+    const auto u = static_cast<unsigned char>(c);
+    if ((std::isalnum(u) != 0) || c == '-' || c == '.' || c == '_' || c == '~') {
+      out += c;
+    } else {
+      char hex[4];
+      std::snprintf(hex, sizeof hex, "%%%02X", u);
+      out += hex;
+    }
+  }
+  return out;
+}
+
 }  // namespace
 
 struct ApiService::Impl {
@@ -65,6 +81,9 @@ ApiService::ApiService(Runtime& runtime, Session& session, const Options& o,
   impl_->server.start();
   if (!o.has("token")) std::printf("token: %s\n", impl_->dispatcher.options().token.c_str());
   std::printf("listening: %s\n", impl_->server.url().c_str());
+  // The fragment never reaches the server or its logs; the dashboard reads the token from it.
+  std::printf("dashboard: %s#token=%s\n", impl_->server.url().c_str(),
+              percentEncode(impl_->dispatcher.options().token).c_str());
   std::fflush(stdout);
 }
 

@@ -2,6 +2,8 @@
 
 #include <dynamic_entity.hpp>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <kinematics.hpp>
 #include <memory>
 #include <random>
@@ -60,6 +62,10 @@ TEST_F(DynamicTest, OutputsAreTheModelsAndComputeOnlyWhatIsRead) {
   EXPECT_EQ(e.signal("upperJl").peek().asVector(), model.upperJl);
   EXPECT_EQ(e.call("getDimension", {}).asInt(), model.nv);
   EXPECT_EQ(e.call("getJointNames", {}).asList().size(), model.jointNames().size());
+  // getUrdf hands viewers the text the model came from, byte for byte.
+  std::ifstream urdf(kPanda, std::ios::binary);
+  const std::string text((std::istreambuf_iterator<char>(urdf)), std::istreambuf_iterator<char>());
+  EXPECT_EQ(e.call("getUrdf", {}).asString(), text);
   e.call("createOpPoint", {Value("elbow"), Value("panda_link4")});
   EXPECT_NE(e.findSignal("Jelbow"), nullptr);
   EXPECT_THROW(e.call("createOpPoint", {Value("x"), Value("nowhere")}), Error);
