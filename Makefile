@@ -9,18 +9,22 @@ CTEST_ARGS ?=
 # Debian 12 packages the build and the tests need.
 PACKAGES := cmake g++ ninja-build make libeigen3-dev libboost-dev libboost-system-dev \
   nlohmann-json3-dev libwebsocketpp-dev liburdfdom-dev liburdfdom-headers-dev libsimbody-dev \
-  libgtest-dev libgmock-dev libbenchmark-dev liborocos-kdl-dev graphviz clang-format clang-tidy python3
+  libgtest-dev libgmock-dev libbenchmark-dev liborocos-kdl-dev graphviz clang-format clang-tidy python3 \
+  chromium chromium-driver
+# Node.js runs the dashboard's tests and npm installs its packages: Debian's, unless a node is there.
+NODE_PACKAGES := $(shell command -v node >/dev/null 2>&1 || echo nodejs npm)
+DASHBOARD := web/dashboard
 
 SUDO := $(shell [ "$$(id -u)" = 0 ] || echo sudo)
 GENERATOR := $(shell command -v ninja >/dev/null 2>&1 && echo "-G Ninja")
 
-.PHONY: all deps configure build run test bench format tidy clean
+.PHONY: all deps web-deps configure build run test bench format tidy clean
 
 all: build
 
 deps:
 	@missing=""; \
-	for p in $(PACKAGES); do \
+	for p in $(PACKAGES) $(NODE_PACKAGES); do \
 	  dpkg-query -W -f='$${Status}\n' $$p 2>/dev/null | grep -q '^install ok installed' || missing="$$missing $$p"; \
 	done; \
 	if [ -n "$$missing" ]; then \
@@ -31,6 +35,13 @@ deps:
 	else \
 	  echo "deps: all required Debian packages are installed"; \
 	fi
+	@$(MAKE) --no-print-directory web-deps
+
+# The dashboard's packages, as package-lock.json pins them, whenever the lock file is newer.
+web-deps: $(DASHBOARD)/node_modules/.package-lock.json
+$(DASHBOARD)/node_modules/.package-lock.json: $(DASHBOARD)/package-lock.json $(DASHBOARD)/package.json
+	cd $(DASHBOARD) && npm ci --no-audit --no-fund --loglevel=error
+	@touch $@
 
 $(BUILD_DIR)/CMakeCache.txt:
 	cmake -S . -B $(BUILD_DIR) $(GENERATOR) -DCMAKE_BUILD_TYPE=$(BUILD_TYPE)
@@ -63,4 +74,4 @@ tidy: build
 	tests/tools/run_clang_tidy.sh $(BUILD_DIR)
 
 clean:
-	rm -rf $(BUILD_DIR)
+	rm -rf $(BUILD_DIR) $(DASHBOARD)/node_modules

@@ -24,3 +24,17 @@ find_package(Python3 REQUIRED COMPONENTS Interpreter)
 add_test(NAME python_client COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/python_client_test.py
          $<TARGET_FILE:sot> ${PROJECT_SOURCE_DIR})
 set_tests_properties(python_client PROPERTIES TIMEOUT 180)
+
+# The dashboard (web/dashboard): its logic and its protocol client under node's test runner, and
+# the whole page in headless Chromium, both against real servers. `make deps` installs node, the
+# dashboard's packages (npm ci) and Chromium.
+find_program(NODE_EXECUTABLE NAMES node nodejs REQUIRED)
+set(DASHBOARD_TESTS ${CMAKE_CURRENT_SOURCE_DIR}/dashboard)
+set(DASHBOARD_ENV SOT_BIN=$<TARGET_FILE:sot> SOT_ROOT=${PROJECT_SOURCE_DIR}
+                  SOT_ARTIFACTS=${PROJECT_BINARY_DIR}/test-artifacts/dashboard)
+add_test(NAME dashboard_unit
+         COMMAND ${NODE_EXECUTABLE} --test ${DASHBOARD_TESTS}/lib.test.mjs ${DASHBOARD_TESTS}/client.test.mjs)
+add_test(NAME dashboard_browser COMMAND ${NODE_EXECUTABLE} --test ${DASHBOARD_TESTS}/dashboard.e2e.mjs)
+set_tests_properties(dashboard_unit PROPERTIES TIMEOUT 180 ENVIRONMENT "${DASHBOARD_ENV}")
+set_tests_properties(dashboard_browser PROPERTIES TIMEOUT 300 ENVIRONMENT "${DASHBOARD_ENV}"
+                     RUN_SERIAL TRUE)

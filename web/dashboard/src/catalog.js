@@ -1,0 +1,49 @@
+// What the panels know of the running graph: graph.get, each entity's entity.describe and the
+// factory's types (for params schemas). Reloaded when the graph's shape changes.
+
+import {graphKey} from './lib/graph_model.js';
+
+export class Catalog extends EventTarget {
+  constructor(client) {
+    super();
+    this.client = client;
+    this.graph = {entities: [], edges: []};
+    this.descriptions = [];
+    this.factory = [];
+    this.key = '';
+  }
+
+  describe(name) {
+    return this.descriptions.find((d) => d.name === name) || null;
+  }
+
+  ofType(type) {
+    return this.descriptions.filter((d) => d.type === type);
+  }
+
+  // Every signal as {path, entity, type, direction, status}.
+  signals() {
+    const out = [];
+    for (const d of this.descriptions) {
+      for (const s of d.signals) out.push({...s, entity: d.name, path: `${d.name}.${s.name}`});
+    }
+    return out;
+  }
+
+  // Reloads when the graph differs from the last one (or always with force); true if it did.
+  async refresh(force = false) {
+    const graph = await this.client.call('graph.get');
+    const key = graphKey(graph);
+    if (!force && key === this.key) return false;
+    const calls = graph.entities.map((e) => ({method: 'entity.describe', params: {name: e.name}}));
+    calls.push({method: 'factory.list'});
+    const replies = await this.client.batch(calls);
+    const factory = replies.pop();
+    this.factory = factory.result || [];
+    this.descriptions = replies.filter((r) => r.result).map((r) => r.result);
+    this.graph = graph;
+    this.key = key;
+    this.dispatchEvent(new Event('change'));
+    return true;
+  }
+}

@@ -1,0 +1,115 @@
+// The task stack panel: a SOT's levels in priority order with each task's error norm, residual,
+// rank and active bounds live; up, down and remove per task, and push of a task not in the stack.
+
+import {el, errorText} from './dom.js';
+import {formatNumber} from '../lib/values.js';
+import {pushCandidates, stackRows, statusWords} from '../lib/stack_model.js';
+
+const RATE_HZ = 10;
+
+export function createStackPanel(root, ctx) {
+  const sotSelect = el('select', {'aria-label': 'SOT entity'});
+  const candidates = el('select', {'aria-label': 'task to push'});
+  const push = el('button', {type: 'button', text: 'Push'});
+  const message = el('span', {class: 'muted'});
+  const status = el('div', {class: 'muted', style: 'padding: 4px 8px'});
+  const body = el('tbody');
+  const table = el('table', {}, el('thead', {}, el('tr', {},
+      ...['level', 'task', 'error norm', 'residual', 'rank', 'active', ''].map((t) => el('th', {text: t})))), body);
+  root.append(el('div', {class: 'column'},
+      el('div', {class: 'toolbar'}, el('strong', {text: 'SOT'}), sotSelect, candidates, push, message), status, table));
+  let list = [];
+  let reports = {};
+  let norms = {};
+  let subscription = null;
+
+  const sot = () => sotSelect.value;
+
+  async function load() {
+    const sots = ctx.catalog.ofType('SOT').map((d) => d.name);
+    const before = sot();
+    sotSelect.replaceChildren(...sots.map((n) => el('option', {value: n, text: n, selected: n === before})));
+    if (sots.length === 0) {
+      status.textContent = 'The graph has no SOT entity.';
+      body.replaceChildren();
+      return;
+    }
+    await refreshList();
+  }
+
+  async function refreshList() {
+    if (!ctx.client.authenticated) {
+      status.textContent = 'The stack is read with the SOT\'s list() command, which needs the token.';
+    }
+    try {
+      list = (await ctx.client.call('command.call', {entity: sot(), command: 'list'})).result;
+    } catch (error) {
+      message.className = 'error';
+      message.textContent = errorText(error);
+      return;
+    }
+    root.dataset.stack = list.join(',');
+    fillCandidates();
+    resubscribe();
+    render();
+  }
+
+  function fillCandidates() {
+    const names = pushCandidates(ctx.catalog.descriptions, list).filter((n) => n !== sot());
+    candidates.replaceChildren(...names.map((n) => el('option', {value: n, text: n})));
+    if (names.length === 0) candidates.append(el('option', {value: '', text: '(every task is in the stack)', disabled: true, selected: true}));
+    push.disabled = names.length === 0;
+  }
+
+  function resubscribe() {
+    if (subscription) subscription.close();
+    const s = sot();
+    const signals = [`${s}.residuals`, `${s}.ranks`, `${s}.active`, `${s}.status`, `${s}.limitsActive`];
+    for (const task of list) {
+      const d = ctx.catalog.describe(task);
+      if (d && d.signals.some((x) => x.name === 'errorNorm')) signals.push(`${task}.errorNorm`);
+    }
+    subscription = ctx.client.subscribe(signals, RATE_HZ, (u) => {
+      reports = {residuals: u.values[`${s}.residuals`], ranks: u.values[`${s}.ranks`], active: u.values[`${s}.active`]};
+      norms = {};
+      for (const task of list) norms[task] = u.values[`${task}.errorNorm`] ?? null;
+      status.textContent = `tick ${u.tick}: ${statusWords(u.values[`${s}.status`] ?? 0)}; joint-limit rows at a bound: ${u.values[`${s}.limitsActive`] ?? '—'}`;
+      render();
+    });
+  }
+
+  function render() {
+    const rows = stackRows(list, reports, norms);
+    body.replaceChildren(...rows.map((r, i) => el('tr', {'data-task': r.name},
+        el('td', {class: 'num', text: r.level}), el('td', {text: r.name}),
+        el('td', {class: 'num', text: r.errorNorm === null ? '—' : formatNumber(r.errorNorm)}),
+        el('td', {class: 'num', text: r.residual === null ? '—' : formatNumber(r.residual)}),
+        el('td', {class: 'num', text: r.rank ?? '—'}), el('td', {class: 'num', text: r.active ?? '—'}),
+        el('td', {},
+            el('button', {type: 'button', text: '↑', title: `up: ${r.name}`, 'data-action': 'up', disabled: i === 0, onclick: () => command('up', r.name)}),
+            el('button', {type: 'button', text: '↓', title: `down: ${r.name}`, 'data-action': 'down', disabled: i === rows.length - 1, onclick: () => command('down', r.name)}),
+            el('button', {type: 'button', text: 'remove', title: `remove: ${r.name}`, 'data-action': 'remove', onclick: () => command('remove', r.name)})))));
+  }
+
+  async function command(name, task) {
+    try {
+      await ctx.client.call('command.call', {entity: sot(), command: name, args: [task]});
+      message.className = 'ok';
+      message.textContent = `${name}(${task}) done`;
+    } catch (error) {
+      message.className = 'error';
+      message.textContent = errorText(error);
+    }
+    await refreshList();
+  }
+
+  push.addEventListener('click', () => {
+    if (candidates.value) command('push', candidates.value);
+  });
+  sotSelect.addEventListener('change', refreshList);
+  ctx.catalog.addEventListener('change', () => load().catch((error) => ctx.log.add('error', `stack: ${error.message}`)));
+  ctx.client.addEventListener('auth', () => {
+    if (ctx.client.authenticated && sot()) refreshList();
+  });
+  return {refresh: refreshList, get list() { return list; }};
+}
