@@ -1,7 +1,7 @@
 // The dashboard in headless Chromium against a real `sot run` of the default deployment: every
 // panel driven as a user would, each effect checked over the API. Screenshots go to the artefacts.
 
-import test from 'node:test';
+import test, {after, before} from 'node:test';
 import assert from 'node:assert/strict';
 import fs from 'node:fs';
 import path from 'node:path';
@@ -19,7 +19,7 @@ const dashboard = (fn, arg) => page.evaluate(fn, arg);
 const list = async () => (await rpc(server, 'command.call', {entity: 'sot', command: 'list'})).result;
 const get = async (signal, recompute = false) => (await rpc(server, 'signal.get', {signal, recompute})).value;
 
-test.before(async () => {
+before(async () => {
   fs.mkdirSync(artifacts, {recursive: true});
   server = await startSot(DEPLOYMENT);
   browser = await launch();
@@ -30,7 +30,7 @@ test.before(async () => {
   await page.waitForSelector('#auth[data-state=authenticated]');
 });
 
-test.after(async () => {
+after(async () => {
   if (browser) await browser.close();
   if (server) await server.stop();
 });
