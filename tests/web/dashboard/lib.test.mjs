@@ -52,6 +52,14 @@ test('a series keeps one sample per tick within its window', () => {
   assert.equal(s.length, 0);
 });
 
+test('a smaller tick (a restarted server) starts the series again', () => {
+  const s = new Series('x');
+  for (let k = 100; k < 110; k++) s.push(k, k * 0.01, k);
+  assert.equal(s.push(3, 0.03, -1), true);
+  assert.deepEqual([s.times(), s.values()], [[0.03], [-1]]);
+  assert.equal(s.push(4, 0.04, -2), true);
+});
+
 test('trimming many samples compacts the buffer and keeps the newest', () => {
   const s = new Series('x');
   for (let k = 0; k < 20000; k++) {
@@ -71,6 +79,16 @@ test('series are aligned on the union of their times, gaps as null, and exported
   b.push(2, 0.2, 20);
   b.push(3, 0.3, 30);
   assert.deepEqual(align([a, b]), [[0.1, 0.2, 0.3], [1, null, 3], [null, 20, 30]]);
+  // Series fed by the same notifications share their times: aligned as they are.
+  const c = new Series('c');
+  const d = new Series('d');
+  for (let k = 0; k < 5; k++) {
+    c.push(k, k / 10, k);
+    d.push(k, k / 10, -k);
+  }
+  c.trim(0.25);
+  d.trim(0.25);
+  assert.deepEqual(align([c, d]), [[0.2, 0.3, 0.4], [2, 3, 4], [-2, -3, -4]]);
   const csv = toCsv([a, b]);
   assert.equal(csv, 'time,a.x,"b ""y"", z"\n0.1,1,\n0.2,,20\n0.3,3,30\n');
 });
@@ -86,7 +104,10 @@ test('slider ranges hold the value, keep gains non-negative and obey a schema', 
     assert.ok(Math.abs(v) <= g.max);
   }
   const r = sliderRange('mass', 2, {type: 'number', exclusiveMinimum: 0, maximum: 50});
-  assert.deepEqual([r.min, r.max, r.exclusiveMin], [0, 50, true]);
+  assert.deepEqual([r.max, r.exclusiveMin], [50, true]);
+  assert.ok(r.min > 0 && r.min <= r.step, 'the slider stays off an excluded minimum');
+  const e = sliderRange('x', 0.5, {exclusiveMaximum: 1});
+  assert.ok(e.max < 1 && e.max >= 1 - e.step);
   const factory = [{type: 'Pendulum', params: {properties: {mass: {maximum: 5}}}}];
   assert.deepEqual(schemaFor(factory, 'Pendulum', 'mass'), {maximum: 5});
   assert.equal(schemaFor(factory, 'Pendulum', 'length'), null);

@@ -61,6 +61,7 @@ client.addEventListener('open', async () => {
   }
 });
 client.addEventListener('auth', showAuth);
+catalog.addEventListener('change', () => client.retryFailed());
 client.addEventListener('close', () => {
   showConnection('disconnected', 'disconnected: reconnecting…');
   showAuth();

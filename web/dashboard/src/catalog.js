@@ -31,7 +31,14 @@ export class Catalog extends EventTarget {
   }
 
   // Reloads when the graph differs from the last one (or always with force); true if it did.
-  async refresh(force = false) {
+  // One reload at a time: a call during one waits for it, then looks again.
+  refresh(force = false) {
+    const run = (this.running || Promise.resolve()).catch(() => {}).then(() => this.reload(force));
+    this.running = run;
+    return run;
+  }
+
+  async reload(force) {
     const graph = await this.client.call('graph.get');
     const key = graphKey(graph);
     if (!force && key === this.key) return false;

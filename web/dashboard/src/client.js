@@ -21,6 +21,7 @@ export class TransportError extends Error {
 
 const UPDATE = 'signal.update';
 const kMaxInFlight = 12;
+const kMaxBatch = 256;
 
 export function apiUrl(pageLocation) {
   const scheme = pageLocation.protocol === 'https:' ? 'wss:' : 'ws:';
@@ -81,9 +82,11 @@ export class SotClient extends EventTarget {
   }
 
   async opened() {
+    const socket = this.socket;
     this.delayMs = this.minDelayMs;
     this.authenticated = false;
     if (this.token) await this.authenticate();
+    if (socket !== this.socket) return;
     for (const sub of this.subscriptions) this.resubscribe(sub);
     this.emit('open', {authenticated: this.authenticated});
   }
@@ -93,7 +96,7 @@ export class SotClient extends EventTarget {
       await this.call('auth', {token: this.token});
       this.authenticated = true;
     } catch (error) {
-      this.authenticated = false;
+      // A refused token leaves the connection as it was (protocol.md, "The token").
       this.emit('failure', {error});
     }
     this.emit('auth', {authenticated: this.authenticated});
@@ -131,17 +134,28 @@ export class SotClient extends EventTarget {
 
   dispatch(m) {
     if (m.method === UPDATE) return this.update(m.params);
-    const p = this.pending.get(m.id);
-    if (!p) return;
-    this.pending.delete(m.id);
+    // An error the server could not tie to a request (id null: too many calls waiting, a
+    // malformed message) answers the oldest one waiting, which the server reads first.
+    const id = m.id === null && m.error ? this.pending.keys().next().value : m.id;
+    const p = this.pending.get(id);
+    if (!p) {
+      if (m.error) this.emit('failure', {error: new RpcError('message', m.error)});
+      return;
+    }
+    this.pending.delete(id);
     if (m.error) p.reject(new RpcError(p.method, m.error));
     else p.resolve(m.result);
   }
 
   update(params) {
     const sub = this.byServerId.get(params.subscription);
-    if (sub) sub.onUpdate(params);
-    else this.early.set(params.subscription, params);
+    if (sub) {
+      sub.onUpdate(params);
+      return;
+    }
+    // The first notification may come before the subscribe's reply; keep only a few.
+    if (this.early.size > 32) this.early.clear();
+    this.early.set(params.subscription, params);
   }
 
   call(method, params = {}) {
@@ -161,6 +175,11 @@ export class SotClient extends EventTarget {
   // {result} or {error} per call, in order.
   batch(calls) {
     if (calls.length === 0) return Promise.resolve([]);
+    if (calls.length > kMaxBatch) {
+      const chunks = [];
+      for (let i = 0; i < calls.length; i += kMaxBatch) chunks.push(this.batch(calls.slice(i, i + kMaxBatch)));
+      return Promise.all(chunks).then((parts) => parts.flat());
+    }
     if (!this.connected) {
       const error = new TransportError('batch', 'not connected to the server');
       return Promise.resolve(calls.map(() => ({error})));
@@ -217,6 +236,7 @@ export class SotClient extends EventTarget {
     try {
       const r = await this.call('signal.subscribe', {signals: sub.signals, rate_hz: sub.rateHz});
       if (!this.subscriptions.has(sub)) {
+        this.early.delete(r.subscription);
         this.call('signal.unsubscribe', {subscription: r.subscription}).catch(() => {});
         return;
       }
@@ -226,7 +246,19 @@ export class SotClient extends EventTarget {
       this.early.delete(r.subscription);
       if (first) sub.onUpdate(first);
     } catch (error) {
+      sub.failed = true;
       this.emit('subscription-failed', {subscription: sub, error});
+    }
+  }
+
+  // Tries the subscriptions that failed again (the graph changed: their signals may be back).
+  retryFailed() {
+    if (!this.connected) return;
+    for (const sub of this.subscriptions) {
+      if (sub.failed && sub.serverId === null) {
+        sub.failed = false;
+        this.resubscribe(sub);
+      }
     }
   }
 

@@ -26,7 +26,11 @@ export function sliderRange(name, value, schema) {
   if (fromSchema.min !== undefined) min = fromSchema.min;
   if (fromSchema.max !== undefined) max = fromSchema.max;
   if (max <= min) max = min + 1;
-  return {min, max, step: stepFor(max - min), exclusiveMin: fromSchema.exclusiveMin === true};
+  const step = stepFor(max - min);
+  // A slider reaches its ends: keep it off an excluded bound.
+  if (fromSchema.exclusiveMin) min += step;
+  if (fromSchema.exclusiveMax) max -= step;
+  return {min, max, step, exclusiveMin: fromSchema.exclusiveMin === true};
 }
 
 function stepFor(span) {
@@ -42,7 +46,10 @@ function schemaBounds(schema) {
     out.exclusiveMin = true;
   }
   if (typeof schema.maximum === 'number') out.max = schema.maximum;
-  if (typeof schema.exclusiveMaximum === 'number') out.max = schema.exclusiveMaximum;
+  if (typeof schema.exclusiveMaximum === 'number') {
+    out.max = schema.exclusiveMaximum;
+    out.exclusiveMax = true;
+  }
   return out;
 }
 

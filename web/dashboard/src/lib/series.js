@@ -17,7 +17,9 @@ export class Series {
 
   // Keeps one sample per tick: a repeated tick (the first notification again) is not added.
   push(tick, time, value) {
-    if (tick <= this.lastTick) return false;
+    if (tick === this.lastTick) return false;
+    // Ticks only grow within a run: a smaller one is a restarted server, a new time line.
+    if (tick < this.lastTick) this.clear();
     this.lastTick = tick;
     this.received++;
     this.t.push(time);
@@ -48,12 +50,14 @@ export class Series {
     this.t = [];
     this.y = [];
     this.start = 0;
+    this.lastTick = -1;
   }
 }
 
 // Aligns several series on the union of their times (uPlot's data layout: [x, y1, y2, ...]),
 // with null where a series has no sample at that time.
 export function align(seriesList) {
+  if (sameTimes(seriesList)) return [seriesList[0].times(), ...seriesList.map((s) => s.values())];
   const times = new Set();
   for (const s of seriesList) for (const t of s.times()) times.add(t);
   const x = [...times].sort((a, b) => a - b);
@@ -66,6 +70,14 @@ export function align(seriesList) {
     return col;
   });
   return [x, ...columns];
+}
+
+// Series of one subscription share their samples: the usual case, aligned already.
+function sameTimes(seriesList) {
+  if (seriesList.length === 0) return false;
+  const [first] = seriesList;
+  return seriesList.every((s) => s.length === first.length && s.length > 0 &&
+      s.t[s.start] === first.t[first.start] && s.t[s.t.length - 1] === first.t[first.t.length - 1]);
 }
 
 function csvField(text) {

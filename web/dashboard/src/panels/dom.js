@@ -18,21 +18,6 @@ export function svg(tag, attrs = {}) {
   return node;
 }
 
-// Calls fn at most once per animation frame, with the latest arguments.
-export function perFrame(fn) {
-  let args = null;
-  return (...a) => {
-    const due = args === null;
-    args = a;
-    if (!due) return;
-    requestAnimationFrame(() => {
-      const latest = args;
-      args = null;
-      fn(...latest);
-    });
-  };
-}
-
 export function errorText(error) {
   return error && error.serverMessage ? error.serverMessage : String(error && error.message ? error.message : error);
 }

@@ -35,7 +35,7 @@ export function createGraphPanel(root, ctx) {
     applyView();
   }
 
-  async function layout() {
+  async function layout(reshow) {
     const run = ++layoutRun;
     const graph = ctx.catalog.graph;
     const elk = new window.ELK();
@@ -43,10 +43,10 @@ export function createGraphPanel(root, ctx) {
     const [right, down] = await Promise.all([elk.layout(toElk(graph, 'RIGHT')), elk.layout(toElk(graph, 'DOWN'))]);
     if (run !== layoutRun) return;
     const [w, h] = [canvas.clientWidth || 800, canvas.clientHeight || 600];
-    draw(graph, fitScale(down, w, h) > 1.5 * fitScale(right, w, h) ? down : right);
+    draw(graph, fitScale(down, w, h) > 1.5 * fitScale(right, w, h) ? down : right, reshow);
   }
 
-  function draw(graph, result) {
+  function draw(graph, result, reshow) {
     drawing.replaceChildren(addArrowMarker());
     nodes = new Map();
     const types = new Map(graph.entities.map((e) => [e.name, e.type]));
@@ -59,7 +59,7 @@ export function createGraphPanel(root, ctx) {
     fitView();
     highlight();
     if (selected && !nodes.has(selected)) select(null);
-    else if (selected) inspector.show(selected);
+    else if (selected && reshow) inspector.show(selected);
     markSelected();
   }
 
@@ -135,12 +135,12 @@ export function createGraphPanel(root, ctx) {
     lastSize = size;
     clearTimeout(resizeTimer);
     resizeTimer = setTimeout(() => {
-      if (ctx.catalog.graph.entities.length > 0) layout().catch(() => {});
+      if (ctx.catalog.graph.entities.length > 0) layout(false).catch(() => {});
     }, 150);
   }).observe(canvas);
   enablePanZoom(canvas, view, applyView);
   ctx.catalog.addEventListener('change', () => {
-    layout().catch((error) => {
+    layout(true).catch((error) => {
       ctx.log.add('error', `graph layout: ${error.message}`);
     });
   });

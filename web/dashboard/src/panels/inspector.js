@@ -9,7 +9,6 @@ const LIVE_RATE_HZ = 10;
 
 export function createInspector(root, ctx, onClose) {
   let subscription = null;
-  let current = null;
   const cells = new Map();
   root.append(el('p', {class: 'muted', text: 'Click an entity to inspect it.'}));
 
@@ -19,9 +18,10 @@ export function createInspector(root, ctx, onClose) {
     cells.clear();
   }
 
+  let shows = 0;
   async function show(name) {
+    const run = ++shows;
     stop();
-    current = name;
     root.replaceChildren();
     if (!name) {
       root.append(el('p', {class: 'muted', text: 'Click an entity to inspect it.'}));
@@ -34,7 +34,7 @@ export function createInspector(root, ctx, onClose) {
       root.append(el('p', {class: 'error', text: errorText(error)}));
       return;
     }
-    if (current !== name) return;
+    if (run !== shows) return;
     root.dataset.entity = name;
     root.append(el('button', {type: 'button', class: 'close', text: '×', title: 'close', onclick: onClose}), el('h2', {text: d.name}), el('div', {class: 'muted', text: d.type}),
         el('p', {class: 'doc', text: d.doc || ''}));

@@ -22,6 +22,7 @@ export function createStackPanel(root, ctx) {
   let reports = {};
   let norms = {};
   let subscription = null;
+  let drawn = '';
 
   const sot = () => sotSelect.value;
 
@@ -30,8 +31,13 @@ export function createStackPanel(root, ctx) {
     const before = sot();
     sotSelect.replaceChildren(...sots.map((n) => el('option', {value: n, text: n, selected: n === before})));
     if (sots.length === 0) {
+      if (subscription) subscription.close();
+      subscription = null;
+      list = [];
+      drawn = '';
       status.textContent = 'The graph has no SOT entity.';
       body.replaceChildren();
+      candidates.replaceChildren();
       return;
     }
     await refreshList();
@@ -78,17 +84,30 @@ export function createStackPanel(root, ctx) {
     });
   }
 
+  // Rows are rebuilt only when the stack changes; live values update their cells in place, so
+  // that a button is never replaced under the pointer.
   function render() {
     const rows = stackRows(list, reports, norms);
-    body.replaceChildren(...rows.map((r, i) => el('tr', {'data-task': r.name},
-        el('td', {class: 'num', text: r.level}), el('td', {text: r.name}),
-        el('td', {class: 'num', text: r.errorNorm === null ? '—' : formatNumber(r.errorNorm)}),
-        el('td', {class: 'num', text: r.residual === null ? '—' : formatNumber(r.residual)}),
-        el('td', {class: 'num', text: r.rank ?? '—'}), el('td', {class: 'num', text: r.active ?? '—'}),
-        el('td', {},
-            el('button', {type: 'button', text: '↑', title: `up: ${r.name}`, 'data-action': 'up', disabled: i === 0, onclick: () => command('up', r.name)}),
-            el('button', {type: 'button', text: '↓', title: `down: ${r.name}`, 'data-action': 'down', disabled: i === rows.length - 1, onclick: () => command('down', r.name)}),
-            el('button', {type: 'button', text: 'remove', title: `remove: ${r.name}`, 'data-action': 'remove', onclick: () => command('remove', r.name)})))));
+    const key = list.join(',');
+    if (key !== drawn) {
+      drawn = key;
+      body.replaceChildren(...rows.map((r, i) => rowFor(r, i, rows.length)));
+    }
+    rows.forEach((r, i) => {
+      const cells = body.children[i].children;
+      cells[2].textContent = r.errorNorm === null ? '—' : formatNumber(r.errorNorm);
+      cells[3].textContent = r.residual === null ? '—' : formatNumber(r.residual);
+      cells[4].textContent = r.rank ?? '—';
+      cells[5].textContent = r.active ?? '—';
+    });
+  }
+
+  function rowFor(r, i, count) {
+    const button = (text, action, disabled) => el('button', {type: 'button', text, title: `${action}: ${r.name}`,
+      'data-action': action, disabled, onclick: () => command(action, r.name)});
+    return el('tr', {'data-task': r.name}, el('td', {class: 'num', text: r.level}), el('td', {text: r.name}),
+        el('td', {class: 'num'}), el('td', {class: 'num'}), el('td', {class: 'num'}), el('td', {class: 'num'}),
+        el('td', {}, button('↑', 'up', i === 0), button('↓', 'down', i === count - 1), button('remove', 'remove', false)));
   }
 
   async function command(name, task) {

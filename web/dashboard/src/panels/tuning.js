@@ -72,8 +72,7 @@ export function createTuningPanel(root, ctx) {
         number.value = current();
         return;
       }
-      const next = withElement(state.value, index, x);
-      const ok = await write(state, next, status);
+      const ok = await write(state, (value) => withElement(value, index, x), status);
       number.value = current();
       slider.value = current();
       if (ok) widen(slider, current());
@@ -111,10 +110,19 @@ export function createTuningPanel(root, ctx) {
     return row;
   }
 
-  async function write(state, value, status) {
+  // Writes of one signal go one after the other, each from the value the previous left, so that
+  // quick edits of two elements of a vector both stay.
+  function write(state, value, status) {
+    const next = (state.queue || Promise.resolve()).then(() => send(state, value, status));
+    state.queue = next;
+    return next;
+  }
+
+  async function send(state, value, status) {
+    const full = typeof value === 'function' ? value(state.value) : value;
     try {
-      const r = await ctx.client.call('signal.set', {signal: state.signal.path, value});
-      state.value = value;
+      const r = await ctx.client.call('signal.set', {signal: state.signal.path, value: full});
+      state.value = full;
       showStatus(status, 'ok', `applied at tick ${r.tick}`);
       return true;
     } catch (error) {

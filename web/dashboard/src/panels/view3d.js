@@ -61,16 +61,17 @@ export function createView3dPanel(root, ctx) {
     requestAnimationFrame(frame);
   }
 
+  let loads = 0;
   async function load() {
+    const run = ++loads;
     if (subscription) subscription.close();
     subscription = null;
     const dynamic = ctx.catalog.ofType('Dynamic')[0];
-    if (!dynamic) {
-      overlay.textContent = '3D view: the graph has no Dynamic entity';
-      return;
-    }
-    if (!ctx.client.authenticated) {
-      overlay.textContent = '3D view: loading the robot (getUrdf) needs the token';
+    if (!dynamic || !ctx.client.authenticated) {
+      setRobot(null);
+      marks.clear();
+      overlay.textContent = dynamic ? '3D view: loading the robot (getUrdf) needs the token'
+                                    : '3D view: the graph has no Dynamic entity';
       return;
     }
     try {
@@ -80,6 +81,7 @@ export function createView3dPanel(root, ctx) {
       ]);
       if (urdf.error) throw urdf.error;
       if (names.error) throw names.error;
+      if (run !== loads) return;
       setRobot(parseRobot(urdf.result.result, ctx.log));
       jointNames = names.result.result;
     } catch (error) {
@@ -94,9 +96,12 @@ export function createView3dPanel(root, ctx) {
   }
 
   function setRobot(next) {
-    if (robot) scene.remove(robot);
+    if (robot) {
+      scene.remove(robot);
+      dispose(robot);
+    }
     robot = next;
-    scene.add(robot);
+    if (robot) scene.add(robot);
     invalidate();
   }
 
@@ -159,6 +164,15 @@ function parseRobot(text, log) {
   return robot;
 }
 
+// Frees the GPU buffers of an object tree that leaves the scene.
+function dispose(root) {
+  root.traverse((o) => {
+    if (o.geometry) o.geometry.dispose();
+    const materials = Array.isArray(o.material) ? o.material : o.material ? [o.material] : [];
+    for (const m of materials) m.dispose();
+  });
+}
+
 function addStage(scene) {
   scene.add(new THREE.HemisphereLight(0xffffff, 0x8d8d8d, 2.2));
   const sun = new THREE.DirectionalLight(0xffffff, 2.0);
@@ -182,9 +196,16 @@ class Marks {
     return this.items.size;
   }
 
-  configure(catalog, dynamic) {
-    for (const item of this.items.values()) this.scene.remove(item.object);
+  clear() {
+    for (const item of this.items.values()) {
+      this.scene.remove(item.object);
+      dispose(item.object);
+    }
     this.items.clear();
+  }
+
+  configure(catalog, dynamic) {
+    this.clear();
     for (const s of dynamic.signals) {
       if (s.direction === 'out' && s.type === 'homogeneous') this.add(`${dynamic.name}.${s.name}`, 'frame', axes(0.12, 1));
     }
