@@ -46,8 +46,8 @@ export function createTuningPanel(root, ctx) {
     const schema = schemaFor(ctx.catalog.factory, ctx.catalog.describe(s.entity).type, s.name);
     const state = {signal: s, value, schema};
     if (s.type === 'double' || s.type === 'int') return numberRow(state, s.name, [], s.type === 'int');
-    if (s.type === 'bool') return boolRow(state);
-    if (s.type === 'string') return stringRow(state);
+    if (s.type === 'bool') return inputRow(state, 'checkbox', 'checked');
+    if (s.type === 'string') return inputRow(state, 'text', 'value');
     const group = el('details', {class: 'tune-signal', 'data-signal': s.path, open: value.length <= 6 && s.type === 'vector'});
     group.append(el('summary', {text: `${s.name} (${s.type}${s.type === 'vector' ? ` ${value.length}` : ''})`}));
     const indices = s.type === 'vector' ? value.map((_, i) => [i]) : [[0, 3], [1, 3], [2, 3]];
@@ -86,26 +86,16 @@ export function createTuningPanel(root, ctx) {
     return row;
   }
 
-  function boolRow(state) {
-    const box = el('input', {type: 'checkbox', checked: state.value, 'aria-label': state.signal.path});
+  // A check box for a bool, a text field for a string: `field` is the input's value property.
+  function inputRow(state, type, field) {
+    const input = el('input', {type, 'aria-label': state.signal.path});
+    input[field] = state.value;
     const status = el('span', {class: 'status muted'});
-    box.addEventListener('change', async () => {
-      await write(state, box.checked, status);
-      box.checked = state.value;
+    input.addEventListener('change', async () => {
+      await write(state, input[field], status);
+      input[field] = state.value;
     });
-    const row = el('div', {class: 'tune-row', 'data-signal': state.signal.path}, el('span', {text: state.signal.name}), box, el('span'), status);
-    rows.push({signal: state.signal, node: row});
-    return row;
-  }
-
-  function stringRow(state) {
-    const text = el('input', {type: 'text', value: state.value, 'aria-label': state.signal.path});
-    const status = el('span', {class: 'status muted'});
-    text.addEventListener('change', async () => {
-      await write(state, text.value, status);
-      text.value = state.value;
-    });
-    const row = el('div', {class: 'tune-row', 'data-signal': state.signal.path}, el('span', {text: state.signal.name}), text, el('span'), status);
+    const row = el('div', {class: 'tune-row', 'data-signal': state.signal.path}, el('span', {text: state.signal.name}), input, el('span'), status);
     rows.push({signal: state.signal, node: row});
     return row;
   }
