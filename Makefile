@@ -68,7 +68,7 @@ bench: build
 	@for b in $(BUILD_DIR)/bin/sot-bench-*; do echo "== $$b"; $$b || exit 1; done
 
 format:
-	find framework components web tests -name '*.cpp' -o -name '*.hpp' | xargs clang-format -i
+	find framework components web tests -path '*/node_modules' -prune -o \( -name '*.cpp' -o -name '*.hpp' \) -print | xargs clang-format -i
 
 tidy: build
 	tests/tools/run_clang_tidy.sh $(BUILD_DIR)

@@ -4,7 +4,7 @@
 set -u
 build=${1:?usage: run_clang_tidy.sh BUILD_DIR}
 cd "$(dirname "$0")/../.."
-files=$(find framework components web -name '*.cpp' | sort)
+files=$(find framework components web -path '*/node_modules' -prune -o -name '*.cpp' -print | sort)
 jobs=$(nproc 2>/dev/null || echo 2)
 echo "$files" | xargs -P "$jobs" -n 1 clang-tidy -p "$build" --quiet 2>/dev/null >"$build/clang-tidy.log"
 status=$?
