@@ -57,9 +57,11 @@ build: configure
 DEPLOYMENT ?= deploy/humanoid.json
 PRINT ?= right_hand.errorNorm,gaze.errorNorm,com.errorNorm,sot.residuals
 PORT ?= 8080
+# A fixed token (make run TOKEN=...) lets an open dashboard reconnect after a restart.
+TOKEN ?=
 run: build
 	$(BUILD_DIR)/bin/sot check $(DEPLOYMENT)
-	$(BUILD_DIR)/bin/sot run $(DEPLOYMENT) --print $(PRINT) --port $(PORT)
+	$(BUILD_DIR)/bin/sot run $(DEPLOYMENT) --print $(PRINT) --port $(PORT) $(if $(TOKEN),--token $(TOKEN))
 
 test: build
 	cd $(BUILD_DIR) && ctest --output-on-failure -j $(JOBS) $(CTEST_ARGS)

@@ -68,6 +68,9 @@ test('a plot receives data at the stream rate', async () => {
   await page.fill('#panel-plots input[type=text]', 'dynamic.nothing');
   await page.press('#panel-plots input[type=text]', 'Enter');
   assert.match(await page.locator('#panel-plots .toolbar .error').textContent(), /no signal dynamic.nothing/);
+  await page.fill('#panel-plots input[type=text]', 'dynamic.com');
+  await page.press('#panel-plots input[type=text]', 'Enter');
+  assert.match(await page.locator('#panel-plots .toolbar .error').textContent(), /dynamic.com is a vector: name one element, as dynamic.com\[0\]/);
   await until('200 samples', () => dashboard(() => window.sotDashboard.panels.plots.series[0].length >= 200));
   const stats = await dashboard(() => window.sotDashboard.panels.plots.series.map((s) => {
     const t = s.times();

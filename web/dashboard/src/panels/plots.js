@@ -8,6 +8,8 @@ import {NUMERIC_TYPES, formatNumber, parseSeriesPath, pick, seriesLabel} from '.
 
 const COLOURS = ['#1f6feb', '#cf222e', '#1a7f37', '#9a6700', '#8250df', '#bf3989', '#0a7ea4', '#57606a'];
 const RATE_HZ = 100;
+// Indices that reach a number in a value of each type.
+const DEPTH = {double: 0, int: 0, bool: 0, vector: 1, matrix: 2, homogeneous: 2};
 
 export function createPlotsPanel(root, ctx) {
   const input = el('input', {type: 'text', list: 'plot-signals', placeholder: 'entity.signal or entity.signal[i]', 'aria-label': 'series to add'});
@@ -78,6 +80,11 @@ export function createPlotsPanel(root, ctx) {
     const known = ctx.catalog.signals().find((s) => s.path === signal);
     if (!known) throw new Error(`no signal ${signal} in the running graph`);
     if (!NUMERIC_TYPES.has(known.type)) throw new Error(`${signal} is a ${known.type}, not a number`);
+    const depth = DEPTH[known.type];
+    if (index.length !== depth) {
+      const example = depth === 0 ? signal : `${signal}${depth === 1 ? '[0]' : '[0][3]'}`;
+      throw new Error(`${signal} is a ${known.type}: name ${depth === 0 ? 'it without an index' : depth === 1 ? 'one element' : 'one [row][column] element'}, as ${example}`);
+    }
     const label = seriesLabel(signal, index);
     if (series.some((s) => s.label === label)) throw new Error(`${label} is plotted already`);
     const s = Object.assign(new Series(label), {signal, index});
@@ -118,7 +125,8 @@ export function createPlotsPanel(root, ctx) {
     const items = [];
     for (const s of ctx.catalog.signals()) {
       if (!NUMERIC_TYPES.has(s.type) || s.type === 'matrix') continue;
-      items.push(el('option', {value: s.type === 'vector' || s.type === 'homogeneous' ? `${s.path}[0]` : s.path}));
+      const suffix = {vector: '[0]', homogeneous: '[0][3]'}[s.type] || '';
+      items.push(el('option', {value: `${s.path}${suffix}`}));
     }
     options.replaceChildren(...items);
   }
