@@ -1,9 +1,11 @@
 // `sot run` serving the API and `sot call` using it, both run as a user runs them.
 #include <gtest/gtest.h>
 
+#include <atomic>
 #include <boost/asio/ip/tcp.hpp>
 #include <chrono>
 #include <cstdlib>
+#include <memory>
 #include <nlohmann/json.hpp>
 #include <thread>
 
@@ -23,21 +25,53 @@ int freePort() {
   return a.local_endpoint().port();
 }
 
-TEST(SotCall, RunServesTheApiAndCallUsesIt) {
-  const std::string port = std::to_string(freePort());
-  const std::string url = "http://127.0.0.1:" + port;
+/// `sot run` of the pendulum on a free port, in a thread, until --duration ends.
+struct Served {
+  std::string port;
+  std::string url;
   ProcessResult run;
-  std::thread server([&] {
-    run = sot({"run", kRoot + "/deploy/pendulum.json", "--port", port, "--token", "s3cret",
-               "--duration", "4"});
-  });
-  ProcessResult info;
-  for (int i = 0; i < 100; ++i) {
-    info = sot({"call", "--url", url, "runtime.info"});
-    if (info.exitCode == 0) break;
-    std::this_thread::sleep_for(std::chrono::milliseconds(30));
+  std::atomic<bool> done{false};
+  std::thread thread;
+  explicit Served(double seconds) : port(std::to_string(freePort())) {
+    url = "http://127.0.0.1:" + port;
+    thread = std::thread([this, seconds] {
+      run = sot({"run", kRoot + "/deploy/pendulum.json", "--port", port, "--token", "s3cret",
+                 "--duration", std::to_string(seconds)});
+      done = true;
+    });
   }
-  ASSERT_EQ(info.exitCode, 0) << info.err;
+  ~Served() {
+    if (thread.joinable()) thread.join();
+  }
+  /// Calls runtime.info until it answers, the server ends, or 30 s pass (a loaded machine).
+  ProcessResult waitReady() const {
+    ProcessResult info;
+    const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(30);
+    while (!done && std::chrono::steady_clock::now() < deadline) {
+      info = sot({"call", "--url", url, "runtime.info"});
+      if (info.exitCode == 0) break;
+      std::this_thread::sleep_for(std::chrono::milliseconds(30));
+    }
+    return info;
+  }
+};
+
+TEST(SotCall, RunServesTheApiAndCallUsesIt) {
+  // The port is free when picked but another process may take it before the server binds it:
+  // then the server says so and the test picks another.
+  std::unique_ptr<Served> served;
+  ProcessResult info;
+  for (int attempt = 0; attempt < 3; ++attempt) {
+    served = std::make_unique<Served>(8.0);
+    info = served->waitReady();
+    if (info.exitCode == 0) break;
+    served->thread.join();
+    if (served->run.err.find("cannot listen") == std::string::npos) break;
+  }
+  ASSERT_EQ(info.exitCode, 0) << info.err << "\nsot run: " << served->run.err;
+  const std::string& url = served->url;
+  const std::string& port = served->port;
+  const ProcessResult& run = served->run;
   EXPECT_EQ(nlohmann::json::parse(info.out)["deployment"], "pendulum");
 
   const std::string zero = R"({"signal": "controller.gain", "value": [0, 0, 0, 0]})";
@@ -56,7 +90,7 @@ TEST(SotCall, RunServesTheApiAndCallUsesIt) {
   unsetenv("SOT_URL");
   EXPECT_EQ(byEnv.exitCode, 0) << "the server from SOT_URL: " << byEnv.err;
   EXPECT_EQ(sot({"call", "--url", "ftp://x", "runtime.info"}).exitCode, 64);
-  server.join();
+  served->thread.join();
   EXPECT_EQ(run.exitCode, 0) << run.err;
   EXPECT_NE(run.out.find("listening: http://127.0.0.1:" + port + "/"), std::string::npos)
       << run.out;
