@@ -181,6 +181,33 @@ test('the 3D view draws the robot and it moves', async () => {
   assert.deepEqual(errors, [], 'no console errors');
 });
 
+test('without the token the dashboard reads everything and the server refuses its writes', async () => {
+  const context = await browser.newContext({viewport: {width: 1280, height: 800}});
+  const viewer = await context.newPage();
+  const viewerErrors = watchErrors(viewer);
+  await viewer.goto(server.url);
+  await viewer.waitForSelector('#connection[data-state=connected]');
+  assert.equal(await viewer.getAttribute('#auth', 'data-state'), 'read-only');
+  const entities = (await rpc(server, 'entity.list')).length;
+  await viewer.waitForFunction((n) => document.querySelectorAll('.graph-canvas .node').length === n, entities);
+  await viewer.click('#tabs button[data-tab=stack]');
+  await viewer.waitForSelector(`#panel-stack[data-stack="${(await list()).join(',')}"]`);
+  assert.equal(await viewer.locator('#panel-stack tr[data-task=gaze] button[data-action=down]').isDisabled(), true);
+  await viewer.click('#tabs button[data-tab=tuning]');
+  await viewer.fill('#panel-tuning input[type=search]', 'com.controlGain');
+  const before = await get('com.controlGain');
+  const field = viewer.locator('input[aria-label="com.controlGain"]');
+  await field.fill(String(before + 1));
+  await field.press('Enter');
+  const refused = viewer.locator('.tune-row[data-signal="com.controlGain"] .status.error');
+  await until('the refusal', async () => /needs the token/.test(await refused.textContent().catch(() => '')));
+  assert.equal(await get('com.controlGain'), before);
+  assert.match(await viewer.textContent('#panel-view3d .overlay'), /needs the token/);
+  await viewer.screenshot({path: path.join(artifacts, 'read-only.png')});
+  await context.close();
+  assert.deepEqual(viewerErrors, []);
+});
+
 test('the dashboard reconnects by itself after a server restart', async () => {
   const port = server.port;
   await server.stop();

@@ -43,17 +43,28 @@ export function createStackPanel(root, ctx) {
     await refreshList();
   }
 
-  async function refreshList() {
-    if (!ctx.client.authenticated) {
-      status.textContent = 'The stack is read with the SOT\'s list() command, which needs the token.';
+  // list() is a command, which needs the token; without it the stack comes from an export (a
+  // read), whose SOT params carry the stack as it is.
+  async function readList() {
+    if (ctx.client.authenticated) {
+      return (await ctx.client.call('command.call', {entity: sot(), command: 'list'})).result;
     }
+    const exported = await ctx.client.call('deployment.export');
+    const entity = (exported.entities || []).find((e) => e.name === sot());
+    return (entity && entity.params && entity.params.stack) || [];
+  }
+
+  async function refreshList() {
     try {
-      list = (await ctx.client.call('command.call', {entity: sot(), command: 'list'})).result;
+      list = await readList();
     } catch (error) {
       message.className = 'error';
       message.textContent = errorText(error);
       return;
     }
+    message.className = ctx.client.authenticated ? message.className : 'muted';
+    if (!ctx.client.authenticated) message.textContent = 'read-only: the buttons need the token';
+    drawn = '';
     root.dataset.stack = list.join(',');
     fillCandidates();
     resubscribe();
@@ -64,7 +75,7 @@ export function createStackPanel(root, ctx) {
     const names = pushCandidates(ctx.catalog.descriptions, list).filter((n) => n !== sot());
     candidates.replaceChildren(...names.map((n) => el('option', {value: n, text: n})));
     if (names.length === 0) candidates.append(el('option', {value: '', text: '(every task is in the stack)', disabled: true, selected: true}));
-    push.disabled = names.length === 0;
+    push.disabled = names.length === 0 || !ctx.client.authenticated;
   }
 
   function resubscribe() {
@@ -103,8 +114,9 @@ export function createStackPanel(root, ctx) {
   }
 
   function rowFor(r, i, count) {
+    const readOnly = !ctx.client.authenticated;
     const button = (text, action, disabled) => el('button', {type: 'button', text, title: `${action}: ${r.name}`,
-      'data-action': action, disabled, onclick: () => command(action, r.name)});
+      'data-action': action, disabled: disabled || readOnly, onclick: () => command(action, r.name)});
     return el('tr', {'data-task': r.name}, el('td', {class: 'num', text: r.level}), el('td', {text: r.name}),
         el('td', {class: 'num'}), el('td', {class: 'num'}), el('td', {class: 'num'}), el('td', {class: 'num'}),
         el('td', {}, button('↑', 'up', i === 0), button('↓', 'down', i === count - 1), button('remove', 'remove', false)));
@@ -128,7 +140,7 @@ export function createStackPanel(root, ctx) {
   sotSelect.addEventListener('change', refreshList);
   ctx.catalog.addEventListener('change', () => load().catch((error) => ctx.log.add('error', `stack: ${error.message}`)));
   ctx.client.addEventListener('auth', () => {
-    if (ctx.client.authenticated && sot()) refreshList();
+    if (sot()) refreshList();
   });
   return {refresh: refreshList, get list() { return list; }};
 }
