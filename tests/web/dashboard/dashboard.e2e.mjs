@@ -71,6 +71,9 @@ test('a plot receives data at the stream rate', async () => {
   await page.fill('#panel-plots input[type=text]', 'dynamic.com');
   await page.press('#panel-plots input[type=text]', 'Enter');
   assert.match(await page.locator('#panel-plots .toolbar .error').textContent(), /dynamic.com is a vector: name one element, as dynamic.com\[0\]/);
+  await page.fill('#panel-plots input[type=text]', 'dynamic.com[7]');
+  await page.press('#panel-plots input[type=text]', 'Enter');
+  await until('the out-of-range refusal', async () => /dynamic.com\[7\] is outside dynamic.com \(3 elements\)/.test(await page.locator('#panel-plots .toolbar .error').textContent()));
   await until('200 samples', () => dashboard(() => window.sotDashboard.panels.plots.series[0].length >= 200));
   const stats = await dashboard(() => window.sotDashboard.panels.plots.series.map((s) => {
     const t = s.times();
@@ -99,6 +102,10 @@ test('a gain changed in the tuning panel changes on the server and sets the deca
   await field.press('Enter');
   const status = page.locator('.tune-row[data-signal="com.controlGain"] .status');
   await until('the confirmation', async () => /applied at tick \d+/.test(await status.textContent()));
+  assert.equal(await get('com.controlGain'), 4);
+  await field.fill('-2');
+  await field.press('Enter');
+  await until('a negative gain refused', async () => /controlGain must be >= 0/.test(await status.textContent()));
   assert.equal(await get('com.controlGain'), 4);
 
   await page.click('#tabs button[data-tab=runtime]');

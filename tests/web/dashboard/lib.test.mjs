@@ -5,7 +5,7 @@ import assert from 'node:assert/strict';
 import {random, requireDashboard} from './harness.mjs';
 import {formatNumber, parseArgument, parseSeriesPath, pick} from '../../../web/dashboard/src/lib/values.js';
 import {Series, align, toCsv} from '../../../web/dashboard/src/lib/series.js';
-import {sliderRange, schemaFor} from '../../../web/dashboard/src/lib/ranges.js';
+import {isNonNegative, sliderRange, schemaFor} from '../../../web/dashboard/src/lib/ranges.js';
 import {fromHomogeneous, quaternionFromRpy, robotPose} from '../../../web/dashboard/src/lib/pose.js';
 import {graphKey, search, toElk} from '../../../web/dashboard/src/lib/graph_model.js';
 import {isTask, pushCandidates, stackRows, statusWords} from '../../../web/dashboard/src/lib/stack_model.js';
@@ -108,6 +108,8 @@ test('slider ranges hold the value, keep gains non-negative and obey a schema', 
   assert.ok(r.min > 0 && r.min <= r.step, 'the slider stays off an excluded minimum');
   const e = sliderRange('x', 0.5, {exclusiveMaximum: 1});
   assert.ok(e.max < 1 && e.max >= 1 - e.step);
+  assert.ok(isNonNegative('controlGain', null) && isNonNegative('x', {minimum: 0}));
+  assert.ok(!isNonNegative('offset', null) && !isNonNegative('x', {minimum: -1}));
   const factory = [{type: 'Pendulum', params: {properties: {mass: {maximum: 5}}}}];
   assert.deepEqual(schemaFor(factory, 'Pendulum', 'mass'), {maximum: 5});
   assert.equal(schemaFor(factory, 'Pendulum', 'length'), null);

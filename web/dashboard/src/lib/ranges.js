@@ -11,10 +11,16 @@ function niceCeiling(x) {
   return 10 * p;
 }
 
+// Gains, damping and the like, or a schema minimum of 0 or more.
+export function isNonNegative(name, schema) {
+  const min = schemaBounds(schema).min;
+  return NON_NEGATIVE.test(name) || (min !== undefined && min >= 0);
+}
+
 export function sliderRange(name, value, schema) {
   const v = Number.isFinite(value) ? value : 0;
   const fromSchema = schemaBounds(schema);
-  const nonNegative = NON_NEGATIVE.test(name) || (fromSchema.min !== undefined && fromSchema.min >= 0);
+  const nonNegative = isNonNegative(name, schema);
   const span = niceCeiling(Math.max(1, 2 * Math.abs(v)));
   let min = nonNegative ? 0 : -span;
   let max = span;

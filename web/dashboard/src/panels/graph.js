@@ -104,7 +104,9 @@ export function createGraphPanel(root, ctx) {
     const hits = search(ctx.catalog.graph, query.value);
     canvas.classList.toggle('searching', query.value.trim() !== '');
     for (const [name, g] of nodes) g.classList.toggle('hit', hits.has(name));
-    if (query.value.trim() !== '') count.textContent = `${hits.size} of ${nodes.size} entities match`;
+    const graph = ctx.catalog.graph;
+    count.textContent = query.value.trim() !== '' ? `${hits.size} of ${nodes.size} entities match`
+                                                  : `${graph.entities.length} entities, ${graph.edges.length} plugs`;
     return hits;
   }
 

@@ -52,7 +52,8 @@ export function createInspector(root, ctx, onClose) {
       const value = el('td', {class: 'value', text: LIVE_TYPES.has(s.type) ? '…' : ''});
       if (!LIVE_TYPES.has(s.type)) value.append(readButton(`${d.name}.${s.name}`, value));
       cells.set(`${d.name}.${s.name}`, value);
-      const status = s.source ? `${s.status} ← ${s.source}` : s.status;
+      const never = s.status === 'computed' && s.time === null ? ' (never computed: nothing needs it)' : '';
+      const status = s.source ? `${s.status} ← ${s.source}` : `${s.status}${never}`;
       body.append(el('tr', {'data-signal': s.name},
           el('td', {class: 'sig'}, s.name, el('small', {text: `${s.direction} ${s.type} · ${status}`})), value));
     }

@@ -23,6 +23,7 @@ export function createPlotsPanel(root, ctx) {
   const message = el('span', {class: 'muted'});
   const legend = el('div', {class: 'legend-list'});
   const area = el('div', {class: 'plot-area'});
+  const hint = el('div', {class: 'plot-hint', text: 'Type a signal, as right_hand.errorNorm or dynamic.com[2], and press Enter.'});
   const form = el('form', {class: 'toolbar'}, el('strong', {text: 'Plots'}), input, options, add, windowSelect, pause, clear, csv, message);
   root.append(el('div', {class: 'column'}, form, legend, area));
 
@@ -75,7 +76,7 @@ export function createPlotsPanel(root, ctx) {
     requestAnimationFrame(frame);
   }
 
-  function addSeries(text) {
+  async function addSeries(text) {
     const {signal, index} = parseSeriesPath(text);
     const known = ctx.catalog.signals().find((s) => s.path === signal);
     if (!known) throw new Error(`no signal ${signal} in the running graph`);
@@ -87,11 +88,16 @@ export function createPlotsPanel(root, ctx) {
     }
     const label = seriesLabel(signal, index);
     if (series.some((s) => s.label === label)) throw new Error(`${label} is plotted already`);
+    const {value} = await ctx.client.call('signal.get', {signal});
+    if (value !== null && pick(value, index) === null) {
+      throw new Error(`${label} is outside ${signal} (${shapeOf(value)})`);
+    }
     const s = Object.assign(new Series(label), {signal, index});
     series.push(s);
     drawLegend();
     makePlot();
     resubscribe();
+    hint.hidden = true;
     warnIfNotComputed(signal).catch(() => {});
   }
 
@@ -111,6 +117,7 @@ export function createPlotsPanel(root, ctx) {
 
   function removeSeries(s) {
     series.splice(series.indexOf(s), 1);
+    hint.hidden = series.length > 0;
     drawLegend();
     makePlot();
     resubscribe();
@@ -131,10 +138,10 @@ export function createPlotsPanel(root, ctx) {
     options.replaceChildren(...items);
   }
 
-  form.addEventListener('submit', (e) => {
+  form.addEventListener('submit', async (e) => {
     e.preventDefault();
     try {
-      addSeries(input.value);
+      await addSeries(input.value);
       input.value = '';
       message.textContent = '';
       message.className = 'muted';
@@ -162,8 +169,15 @@ export function createPlotsPanel(root, ctx) {
     if (plot) plot.setSize({width: Math.max(200, area.clientWidth), height: Math.max(120, area.clientHeight - 4)});
   }).observe(area);
   makePlot();
+  area.append(hint);
   requestAnimationFrame(frame);
   return {addSeries, series, csv: () => toCsv(series), get paused() { return paused; }};
+}
+
+function shapeOf(value) {
+  if (!Array.isArray(value)) return 'a number';
+  if (!Array.isArray(value[0])) return `${value.length} elements`;
+  return `${value.length} x ${value[0].length}`;
 }
 
 function download(text) {

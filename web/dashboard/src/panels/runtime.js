@@ -1,7 +1,7 @@
 // The runtime panel: state, tick, time, compute time per tick, overruns and clients, polled once a
 // second; pause, step and resume; the log of errors and refusals.
 
-import {el, errorText} from './dom.js';
+import {el} from './dom.js';
 import {formatNumber} from '../lib/values.js';
 
 export function createRuntimePanel(root, ctx) {
@@ -73,14 +73,14 @@ export function createRuntimePanel(root, ctx) {
       const r = await ctx.client.call(method, params);
       ctx.log.add('info', `${method}${params ? ` ${JSON.stringify(params)}` : ''}: tick ${r && r.tick !== undefined ? r.tick : '—'}`);
     } catch (error) {
-      ctx.log.add('refused', errorText(error));
+      // The client logs every refusal already.
     }
     poll().catch(() => {});
   }
 
   pause.addEventListener('click', () => act('runtime.pause'));
   resume.addEventListener('click', () => act('runtime.start'));
-  step.addEventListener('click', () => act('runtime.step', {ticks: Number(ticks.value) || 1}));
+  step.addEventListener('click', () => act('runtime.step', {ticks: Number(ticks.value)}));
   ctx.log.addEventListener('entry', (e) => {
     const entry = e.detail;
     const line = el('div', {class: entry.level === 'info' ? 'muted' : 'error', 'data-level': entry.level,

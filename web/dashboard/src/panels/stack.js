@@ -15,7 +15,8 @@ export function createStackPanel(root, ctx) {
   const status = el('div', {class: 'muted', style: 'padding: 4px 8px'});
   const body = el('tbody');
   const table = el('table', {}, el('thead', {}, el('tr', {},
-      ...['level', 'task', 'error norm', 'residual', 'rank', 'active', ''].map((t) => el('th', {text: t})))), body);
+      ...['level', 'task', 'error norm', 'residual', 'rank', 'active', ''].map((t, i) =>
+          el('th', {text: t, class: [0, 2, 3, 4, 5].includes(i) ? 'num' : ''})))), body);
   root.append(el('div', {class: 'column'},
       el('div', {class: 'toolbar'}, el('strong', {text: 'SOT'}), sotSelect, candidates, push, message), status, table));
   let list = [];
@@ -62,8 +63,12 @@ export function createStackPanel(root, ctx) {
       message.textContent = errorText(error);
       return;
     }
-    message.className = ctx.client.authenticated ? message.className : 'muted';
-    if (!ctx.client.authenticated) message.textContent = 'read-only: the buttons need the token';
+    if (!ctx.client.authenticated) {
+      message.className = 'muted';
+      message.textContent = 'read-only: the buttons need the token';
+    } else if (message.textContent.startsWith('read-only')) {
+      message.textContent = '';
+    }
     drawn = '';
     root.dataset.stack = list.join(',');
     fillCandidates();

@@ -3,7 +3,7 @@
 // refused with the server's message and the field put back.
 
 import {el, errorText} from './dom.js';
-import {sliderRange, schemaFor} from '../lib/ranges.js';
+import {isNonNegative, sliderRange, schemaFor} from '../lib/ranges.js';
 
 const TUNABLE = new Set(['double', 'int', 'bool', 'string', 'vector', 'homogeneous']);
 const GAIN = /gain|damping/i;
@@ -68,7 +68,13 @@ export function createTuningPanel(root, ctx) {
     const send = async (text) => {
       const x = Number(text);
       if (text === '' || !Number.isFinite(x) || (integer && !Number.isInteger(x))) {
-        showStatus(status, 'error', `"${text}" is not ${integer ? 'an integer' : 'a number'}`);
+        showStatus(status, 'error', `not ${integer ? 'an integer' : 'a number'}`);
+        number.value = current();
+        return;
+      }
+      // A negative gain makes a task diverge: refused here (the API still takes it, on purpose).
+      if (x < 0 && isNonNegative(state.signal.name, state.schema)) {
+        showStatus(status, 'error', `${state.signal.name} must be >= 0, got ${x}`);
         number.value = current();
         return;
       }

@@ -207,7 +207,8 @@ class Marks {
   configure(catalog, dynamic) {
     this.clear();
     for (const s of dynamic.signals) {
-      if (s.direction === 'out' && s.type === 'homogeneous') this.add(`${dynamic.name}.${s.name}`, 'frame', axes(0.12, 1));
+      // An op-point nothing uses is never computed: it would sit at the origin as an identity.
+      if (s.direction === 'out' && s.type === 'homogeneous' && s.time !== null) this.add(`${dynamic.name}.${s.name}`, 'frame', axes(0.12, 1));
     }
     const com = dynamic.signals.find((s) => s.name === 'com');
     if (com) this.add(`${dynamic.name}.com`, 'com', comMarker());
