@@ -61,9 +61,10 @@ test('the graph shows every entity, and the inspector calls a command', async ()
 });
 
 test('a plot receives data at the stream rate', async () => {
-  for (const series of ['right_hand.errorNorm', 'dynamic.com[0]']) {
+  for (const [i, series] of ['right_hand.errorNorm', 'dynamic.com[0]'].entries()) {
     await page.fill('#panel-plots input[type=text]', series);
     await page.press('#panel-plots input[type=text]', 'Enter');
+    await page.waitForFunction((n) => document.querySelectorAll('#panel-plots .chip').length === n, i + 1);
   }
   await page.fill('#panel-plots input[type=text]', 'dynamic.nothing');
   await page.press('#panel-plots input[type=text]', 'Enter');

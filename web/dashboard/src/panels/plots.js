@@ -110,9 +110,8 @@ export function createPlotsPanel(root, ctx) {
     if (!d.result || !info.result || info.result.state !== 'running') return;
     const s = d.result.signals.find((x) => x.name === path.slice(dot + 1));
     if (!s || s.status !== 'computed' || (s.time !== null && s.time >= info.result.tick - 2)) return;
-    message.className = 'error';
-    message.textContent = `${path} is not computed each tick (last at tick ${s.time ?? 'never'}): ` +
-        'list it in the deployment\'s "evaluate" to stream it';
+    showMessage('error', `${path} is not computed each tick (${s.time === null ? 'never computed' : `last at tick ${s.time}`}): ` +
+        'list it in the deployment\'s "evaluate" to stream it');
   }
 
   function removeSeries(s) {
@@ -138,18 +137,27 @@ export function createPlotsPanel(root, ctx) {
     options.replaceChildren(...items);
   }
 
+  // addSeries waits for the server: what the user typed meanwhile stays, and only the newest
+  // submission speaks in the message.
+  let submissions = 0;
   form.addEventListener('submit', async (e) => {
     e.preventDefault();
+    const text = input.value;
+    const run = ++submissions;
     try {
-      await addSeries(input.value);
-      input.value = '';
-      message.textContent = '';
-      message.className = 'muted';
+      await addSeries(text);
+      if (input.value === text) input.value = '';
+      if (run === submissions) showMessage('muted', '');
     } catch (error) {
-      message.textContent = error.message;
-      message.className = 'error';
+      if (run === submissions) showMessage('error', error.message);
     }
   });
+
+  function showMessage(kind, text) {
+    message.className = kind;
+    message.textContent = text;
+  }
+
   pause.addEventListener('click', () => {
     paused = !paused;
     pause.textContent = paused ? 'Resume' : 'Pause';
