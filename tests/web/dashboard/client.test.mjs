@@ -12,6 +12,17 @@ function clientFor(server, token = server.token) {
   return new SotClient({url: `ws://127.0.0.1:${server.port}/api`, token, WebSocket, minDelayMs: 50, maxDelayMs: 200});
 }
 
+// A pendulum server and a client connected to it, both stopped when the test ends.
+async function connected(t) {
+  const server = await startSot('deploy/pendulum.json');
+  t.after(() => server.stop());
+  const client = clientFor(server);
+  client.connect();
+  t.after(() => client.close());
+  await opened(client);
+  return {server, client};
+}
+
 function opened(client) {
   return new Promise((resolve) => client.addEventListener('open', (e) => resolve(e.detail), {once: true}));
 }
@@ -50,12 +61,7 @@ test('calls, batches, errors and the in-flight limit', async (t) => {
 });
 
 test('subscriptions stream new ticks and stop when closed', async (t) => {
-  const server = await startSot('deploy/pendulum.json');
-  t.after(() => server.stop());
-  const client = clientFor(server);
-  client.connect();
-  t.after(() => client.close());
-  await opened(client);
+  const {client} = await connected(t);
   const ticks = [];
   const sub = client.subscribe(['robot.state', 'controller.force'], 50, (u) => {
     assert.equal(u.values['robot.state'].length, 4);
