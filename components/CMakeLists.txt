@@ -1,3 +1,4 @@
+add_subdirectory(robotics)
 add_subdirectory(tutorial)
 add_subdirectory(dynamics)
 add_subdirectory(features)

@@ -1,6 +1,6 @@
 # Plugin 'device': the kinematic robot Device (docs/components/device.md).
 sot_add_plugin(device SOURCES
-  free_flyer.cpp
   device_config.cpp
   device.cpp
-  plugin.cpp)
+  plugin.cpp
+  LINK sot_robotics)

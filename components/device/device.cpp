@@ -5,7 +5,7 @@
 #include <cmath>
 #include <sot/error.hpp>
 
-#include "free_flyer.hpp"
+#include <robotics/lie.hpp>
 
 namespace sot::device {
 
@@ -120,7 +120,7 @@ void Device::integrate(double dt, Time t) {
   saturateVelocity(vmax);
   q_ = state_.value();
   if (config_.floatingBase) {
-    integrateFreeFlyer(q_.head<6>(), v_.head<3>(), v_.segment<3>(3), dt);
+    robotics::integrateRpyPose(q_.head<6>(), v_.head<6>(), dt);
   }
   integrateJoints(dt, lower, upper);
   if (!q_.allFinite() || !v_.allFinite()) {
@@ -171,7 +171,7 @@ void Device::setRoot(const Homogeneous& pose) {
   }
   Vector q = state_.value();
   q.head<3>() = pose.topRightCorner<3, 1>();
-  q.segment<3>(3) = rotationToRpy(R, q[5]);
+  q.segment<3>(3) = robotics::rotationToRpy(R, q[5]);
   state_.write(q, state_.time());
 }
 

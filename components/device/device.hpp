@@ -8,8 +8,8 @@
 
 namespace sot::device {
 
-/// sot-core's Device, the kinematic robot (contract section 7): at every tick its hook
-/// integrates `control` (joint velocities, or accelerations in acceleration mode) over one
+/// sot-core's Device, the kinematic robot (docs/components/*.md; sot-core's names): at every tick
+/// its hook integrates `control` (joint velocities, or accelerations in acceleration mode) over one
 /// period into the stored outputs `state` (q) and `velocity` (v), the free flyer on SE(3).
 /// When plugged (or set), lowerJl/upperJl bound the joint positions and upperVl the joint
 /// velocities; the free flyer's entries are never bounded. A control that is not finite, or of

@@ -2,10 +2,14 @@
 
 #include <functional>
 #include <limits>
+#include <robotics/checks.hpp>
 #include <sot/error.hpp>
 #include <sstream>
 
 namespace sot::dynamics {
+
+using robotics::requireFinite;
+using robotics::requireSize;
 
 struct Dynamic::OpPoint {
   OpPoint(Dynamic& owner, const std::string& name, const Frame& f)
@@ -61,7 +65,7 @@ Dynamic::Dynamic(const std::string& name)
                     [this](Vector& b, Time t) {
                       kinematics_(t);
                       const Vector& v = velocity_(t);
-                      checkSize(v, "velocity");
+                      requireSize(v, model_->nv, velocity_);
                       b.resize(model_->nv);
                       engine_->inverseDynamics(v, zero_, b);
                     },
@@ -77,7 +81,7 @@ Dynamic::Dynamic(const std::string& name)
                [this](Vector& h, Time t) {
                  kinematics_(t);
                  const Vector& v = velocity_(t);
-                 checkSize(v, "velocity");
+                 requireSize(v, model_->nv, velocity_);
                  h = engine_->centroidalMomentum(v);
                },
                {&kinematics_, &velocity_}),
@@ -113,15 +117,21 @@ ParamSchema Dynamic::paramSchema() {
   s.add("floating_base", ParamType::Bool, "Prepend a free flyer (x, y, z, roll, pitch, yaw)")
       .byDefault(false);
   s.add("op_points", ParamType::StringMap, "Op-points: NAME -> URDF link or joint");
+  s.add("strict", ParamType::Bool,
+        "Refuse inertias that break the triangle inequality and moving links without mass, "
+        "instead of loading them with a warning")
+      .byDefault(false);
   return s;
 }
 
 void Dynamic::configure(const Params& params) {
   ModelOptions o;
   o.floatingBase = params.getBool("floating_base");
+  o.strict = params.has("strict") && params.getBool("strict");
   const std::string urdf = params.getString("urdf");
   urdfText_ = readUrdfFile(urdf);
   model_ = std::make_shared<const RobotModel>(parseUrdf(urdfText_, urdf, o));
+  for (const std::string& w : model_->warnings) addWarning(urdf + ": " + w);
   engine_ = makeEngine(model_, urdf);
   zero_ = Vector::Zero(model_->nv);
   tau_ = Vector::Zero(model_->nv);
@@ -147,14 +157,6 @@ void Dynamic::createOpPoint(const std::string& name, const std::string& frame) {
   opPoints_.emplace(name, std::make_unique<OpPoint>(*this, name, *f));
 }
 
-void Dynamic::checkSize(const Vector& v, const char* what) const {
-  if (v.size() != model_->nv) {
-    throw Error(ErrorCode::InvalidArgument, std::string(what) + " has size " +
-                                                std::to_string(v.size()) + ", expected " +
-                                                std::to_string(model_->nv));
-  }
-}
-
 std::unique_ptr<Engine> Dynamic::makeEngine(std::shared_ptr<const RobotModel> model,
                                             const std::string& /*urdf*/) {
   return makeNativeEngine(std::move(model));
@@ -162,8 +164,8 @@ std::unique_ptr<Engine> Dynamic::makeEngine(std::shared_ptr<const RobotModel> mo
 
 void Dynamic::kinematics(std::int64_t& stamp, Time t) {
   const Vector& q = position_(t);
-  checkSize(q, "position");
-  if (!q.allFinite()) throw Error(ErrorCode::InvalidArgument, "position is not finite");
+  requireSize(q, model_->nv, position_);
+  requireFinite(q, position_);
   engine_->setPosition(q);
   ++stamp;
 }
@@ -175,8 +177,8 @@ void Dynamic::zmp(Vector& p, Time t) {
   kinematics_(t);
   const Vector& v = velocity_(t);
   const Vector& a = acceleration_(t);
-  checkSize(v, "velocity");
-  checkSize(a, "acceleration");
+  requireSize(v, model_->nv, velocity_);
+  requireSize(a, model_->nv, acceleration_);
   engine_->inverseDynamics(v, a, tau_);
   // The base's generalised force is the wrench the ground must supply: force and moment about
   // the base origin, in the base frame. The ZMP is where that wrench's moment has no horizontal
@@ -197,7 +199,7 @@ std::string Dynamic::displayModel() const {
   s << model_->name << ": nq = nv = " << model_->nv << ", mass " << model_->totalMass << " kg\n";
   for (const Joint& j : model_->joints) {
     s << "  " << j.name << " (" << jointTypeName(j.type) << ") v[" << j.q << ".." << j.q + j.nq - 1
-      << "] moves " << model_->bodies[static_cast<std::size_t>(j.body)].name << "\n";
+      << "] moves " << model_->bodies[j.body].name << "\n";
   }
   return s.str();
 }

@@ -9,7 +9,7 @@
 
 namespace sot::dynamics {
 
-/// The seed's sot-dynamic (contract section 5): a robot model from URDF. Inputs position,
+/// The seed's sot-dynamic (docs/components/dynamics.md): a robot model from URDF. Inputs position,
 /// velocity and acceleration (size nv); outputs, per op-point NAME, its pose NAME and Jacobian
 /// JNAME (local frame, rows [linear; angular]) and JNAME_world (world axes); com, Jcom, inertia,
 /// dynamicDrift, gravityTorque, the centroidal momentum (momenta, Jmomenta), zmp (floating
@@ -39,7 +39,6 @@ class Dynamic : public Entity {
  private:
   struct OpPoint;
   void kinematics(std::int64_t& stamp, Time t);
-  void checkSize(const Vector& v, const char* what) const;
   void zmp(Vector& p, Time t);
   std::string displayModel() const;
 

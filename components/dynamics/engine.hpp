@@ -8,15 +8,15 @@
 
 // One interface over the two implementations of a robot's kinematics and dynamics: the native
 // engine (the control path: no allocation after construction) and the Simbody twin (the world's
-// physics, for cross-checks). Both speak the contract's conventions: q and v of size nv, the
-// base's velocity (linear, angular) in the base frame, Jacobian rows [linear; angular], URDF's
-// gravity (0, 0, -9.81). Call setPosition first; every other query uses that configuration.
+// physics, for cross-checks). Both speak the conventions of docs/conventions.md: q and v of size
+// nv, the base's velocity (linear, angular) in the base frame, Jacobian rows [linear; angular],
+// URDF's gravity (0, 0, -9.81). Call setPosition first; every other query uses that configuration.
 
 namespace sot::dynamics {
 
 using Vector6d = Eigen::Matrix<double, 6, 1>;
 
-/// Where a frame Jacobian's rows are expressed: in the frame itself (the contract's op-point
+/// Where a frame Jacobian's rows are expressed: in the frame itself (the Dynamic entity's op-point
 /// Jacobians), or in world axes at the frame's origin.
 enum class JacobianFrame { Local, WorldAligned };
 

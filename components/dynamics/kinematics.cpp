@@ -4,31 +4,18 @@ namespace sot::dynamics {
 
 namespace {
 
-/// Adds, to the world-frame rows of J (linear on top, then angular when `angular`), `weight`
-/// times the columns that move a point `p` fixed to body `body`: every joint from that body up
-/// to the root.
-void pointColumns(const RobotModel& model, const KinematicsData& data, int body,
-                  const Eigen::Vector3d& p, double weight, bool angular,
-                  Eigen::Ref<Eigen::MatrixXd> J) {
-  for (int b = body; b >= 0; b = model.bodies[static_cast<std::size_t>(b)].parent) {
-    const int ji = model.bodies[static_cast<std::size_t>(b)].joint;
-    if (ji < 0) continue;
-    const Joint& j = model.joints[static_cast<std::size_t>(ji)];
-    const Eigen::Isometry3d& t = data.bodyPose[static_cast<std::size_t>(b)];
-    if (j.type == JointType::FreeFlyer) {
-      // v's base part is expressed in the base frame.
-      J.block<3, 3>(0, j.q) += weight * t.linear();
-      J.block<3, 3>(0, j.q + 3) -= weight * crossMatrix(p - t.translation()) * t.linear();
-      if (angular) J.block<3, 3>(3, j.q + 3) += weight * t.linear();
-      continue;
-    }
-    const Eigen::Vector3d axis = t.linear() * j.axis;
-    if (j.type == JointType::Prismatic) {
-      J.block<3, 1>(0, j.q) += weight * axis;
-    } else {
-      J.block<3, 1>(0, j.q) += weight * axis.cross(p - t.translation());
-      if (angular) J.block<3, 1>(3, j.q) += weight * axis;
-    }
+/// Adds to J (6 x nv, world axes) the columns that move a point `p` fixed to body `body`: every
+/// joint from that body up to the root.
+void pointColumns(const RobotModel& model, const KinematicsData& data, BodyIndex body,
+                  const Eigen::Vector3d& p, Eigen::Ref<Eigen::MatrixXd> J) {
+  for (BodyIndex b = body; b != kNone; b = model.bodies[b].parent) {
+    const Body& bb = model.bodies[b];
+    std::visit(
+        [&](const auto& joint) {
+          constexpr int n = std::decay_t<decltype(joint)>::kNv;
+          if constexpr (n > 0) J.middleCols<n>(bb.idx) += joint.worldColumns(data.bodyPose[b], p);
+        },
+        bb.motion);
   }
 }
 
@@ -40,48 +27,24 @@ KinematicsData::KinematicsData(const RobotModel& model)
       subtreeMass(model.bodies.size(), 0.0),
       subtreeMoment(model.bodies.size(), Eigen::Vector3d::Zero()) {}
 
-Eigen::Matrix3d crossMatrix(const Eigen::Vector3d& v) {
-  Eigen::Matrix3d s;
-  s << 0, -v.z(), v.y(), v.z(), 0, -v.x(), -v.y(), v.x(), 0;
-  return s;
-}
-
-Eigen::Matrix3d rotationFromRpy(double roll, double pitch, double yaw) {
-  return (Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()) *
-          Eigen::AngleAxisd(pitch, Eigen::Vector3d::UnitY()) *
-          Eigen::AngleAxisd(roll, Eigen::Vector3d::UnitX()))
-      .toRotationMatrix();
-}
-
 void forwardKinematics(const RobotModel& model, KinematicsData& data, const Eigen::VectorXd& q) {
   for (std::size_t i = 0; i < model.bodies.size(); ++i) {
     const Body& b = model.bodies[i];
     Eigen::Isometry3d& t = data.relative[i];
-    t = b.placement;
-    if (b.joint >= 0) {
-      const Joint& j = model.joints[static_cast<std::size_t>(b.joint)];
-      if (j.type == JointType::FreeFlyer) {
-        t.translation() = q.segment<3>(j.q);
-        t.linear() = rotationFromRpy(q(j.q + 3), q(j.q + 4), q(j.q + 5));
-      } else if (j.type == JointType::Prismatic) {
-        t.translation() += t.linear() * (j.axis * q(j.q));
-      } else {
-        t.linear() = t.linear() * Eigen::AngleAxisd(q(j.q), j.axis).toRotationMatrix();
-      }
-    }
-    data.bodyPose[i] = b.parent < 0 ? t : data.bodyPose[static_cast<std::size_t>(b.parent)] * t;
+    std::visit([&](const auto& joint) { joint.calc(b.placement, q.data() + b.idx, t); }, b.motion);
+    data.bodyPose[i] = b.parent == kNone ? t : data.bodyPose[b.parent] * t;
   }
 }
 
 Eigen::Isometry3d framePose(const KinematicsData& data, const Frame& frame) {
-  return data.bodyPose[static_cast<std::size_t>(frame.body)] * frame.placement;
+  return data.bodyPose[frame.body] * frame.placement;
 }
 
 void frameJacobian(const RobotModel& model, const KinematicsData& data, const Frame& frame,
                    Eigen::Ref<Eigen::MatrixXd> J, bool local) {
   J.setZero();
   const Eigen::Isometry3d pose = framePose(data, frame);
-  pointColumns(model, data, frame.body, pose.translation(), 1.0, true, J);
+  pointColumns(model, data, frame.body, pose.translation(), J);
   if (!local) return;
   const Eigen::Matrix3d toLocal = pose.linear().transpose();
   for (Eigen::Index c = 0; c < J.cols(); ++c) {
@@ -93,14 +56,15 @@ void frameJacobian(const RobotModel& model, const KinematicsData& data, const Fr
 Eigen::Vector3d centerOfMass(const RobotModel& model, const KinematicsData& data) {
   Eigen::Vector3d sum = Eigen::Vector3d::Zero();
   for (std::size_t i = 0; i < model.bodies.size(); ++i) {
+    if (!model.moves(i)) continue;
     sum += model.bodies[i].inertia.mass * (data.bodyPose[i] * model.bodies[i].inertia.com);
   }
-  return model.totalMass > 0 ? Eigen::Vector3d(sum / model.totalMass) : sum;
+  return model.movingMass > 0 ? Eigen::Vector3d(sum / model.movingMass) : sum;
 }
 
 void comJacobian(const RobotModel& model, KinematicsData& data, Eigen::Ref<Eigen::MatrixXd> J) {
   J.setZero();
-  if (model.totalMass <= 0) return;
+  if (model.movingMass <= 0) return;
   const std::size_t n = model.bodies.size();
   for (std::size_t i = 0; i < n; ++i) {
     const Inertia& in = model.bodies[i].inertia;
@@ -108,39 +72,35 @@ void comJacobian(const RobotModel& model, KinematicsData& data, Eigen::Ref<Eigen
     data.subtreeMoment[i] = in.mass * (data.bodyPose[i] * in.com);
   }
   for (std::size_t i = n; i-- > 0;) {
-    const int p = model.bodies[i].parent;
-    if (p < 0) continue;
-    data.subtreeMass[static_cast<std::size_t>(p)] += data.subtreeMass[i];
-    data.subtreeMoment[static_cast<std::size_t>(p)] += data.subtreeMoment[i];
+    const BodyIndex p = model.bodies[i].parent;
+    if (p == kNone) continue;
+    data.subtreeMass[p] += data.subtreeMass[i];
+    data.subtreeMoment[p] += data.subtreeMoment[i];
   }
   // A joint moves its subtree's centre of mass as it would move a point there carrying the
   // subtree's share of the mass.
-  const double scale = 1.0 / model.totalMass;
   for (std::size_t i = 0; i < n; ++i) {
-    const int ji = model.bodies[i].joint;
-    if (ji < 0) continue;
-    const Joint& j = model.joints[static_cast<std::size_t>(ji)];
-    const Eigen::Isometry3d& t = data.bodyPose[i];
-    const double share = scale * data.subtreeMass[i];
-    const Eigen::Vector3d lever =
-        scale * (data.subtreeMoment[i] - data.subtreeMass[i] * t.translation());
-    if (j.type == JointType::FreeFlyer) {
-      J.block<3, 3>(0, j.q) = share * t.linear();
-      J.block<3, 3>(0, j.q + 3) = -crossMatrix(lever) * t.linear();
-    } else if (j.type == JointType::Prismatic) {
-      J.col(j.q) = share * (t.linear() * j.axis);
-    } else {
-      J.col(j.q) = (t.linear() * j.axis).cross(lever);
-    }
+    const Body& b = model.bodies[i];
+    if (data.subtreeMass[i] <= 0) continue;
+    const double share = data.subtreeMass[i] / model.movingMass;
+    const Eigen::Vector3d c = data.subtreeMoment[i] / data.subtreeMass[i];
+    std::visit(
+        [&](const auto& joint) {
+          constexpr int k = std::decay_t<decltype(joint)>::kNv;
+          if constexpr (k > 0) {
+            J.middleCols<k>(b.idx) =
+                share * joint.worldColumns(data.bodyPose[i], c).template topRows<3>();
+          }
+        },
+        b.motion);
   }
 }
 
-void bodyComJacobian(const RobotModel& model, const KinematicsData& data, int body,
+void bodyComJacobian(const RobotModel& model, const KinematicsData& data, BodyIndex body,
                      Eigen::Ref<Eigen::MatrixXd> J) {
   J.setZero();
-  const Body& b = model.bodies[static_cast<std::size_t>(body)];
-  const Eigen::Vector3d c = data.bodyPose[static_cast<std::size_t>(body)] * b.inertia.com;
-  pointColumns(model, data, body, c, 1.0, true, J);
+  const Body& b = model.bodies[body];
+  pointColumns(model, data, body, data.bodyPose[body] * b.inertia.com, J);
 }
 
 }  // namespace sot::dynamics

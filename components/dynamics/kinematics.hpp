@@ -6,10 +6,10 @@
 
 #include "robot_model.hpp"
 
-// Forward kinematics, frame Jacobians and the centre of mass, with the contract's conventions:
-// the base's roll-pitch-yaw in q (R = Rz(yaw) Ry(pitch) Rx(roll)), its linear and angular
-// velocity in v expressed in the base frame. Work buffers live in KinematicsData, sized once
-// from the model; the functions allocate nothing.
+// Forward kinematics, frame Jacobians and the centre of mass, with the conventions of
+// docs/conventions.md: the base's roll-pitch-yaw in q, its linear and angular velocity in v
+// expressed in the base frame, Jacobian rows [linear; angular]. Work buffers live in
+// KinematicsData, sized once from the model; the functions allocate nothing.
 
 namespace sot::dynamics {
 
@@ -20,12 +20,6 @@ struct KinematicsData {
   std::vector<double> subtreeMass;             ///< comJacobian's: mass of each body's subtree
   std::vector<Eigen::Vector3d> subtreeMoment;  ///< and its first moment, world axes
 };
-
-/// The matrix of v x . (skew-symmetric).
-Eigen::Matrix3d crossMatrix(const Eigen::Vector3d& v);
-
-/// The base's rotation from (roll, pitch, yaw).
-Eigen::Matrix3d rotationFromRpy(double roll, double pitch, double yaw);
 
 /// Poses of every body for configuration q (size model.nq).
 void forwardKinematics(const RobotModel& model, KinematicsData& data, const Eigen::VectorXd& q);
@@ -39,12 +33,13 @@ Eigen::Isometry3d framePose(const KinematicsData& data, const Frame& frame);
 void frameJacobian(const RobotModel& model, const KinematicsData& data, const Frame& frame,
                    Eigen::Ref<Eigen::MatrixXd> J, bool local = true);
 
-/// Centre of mass in the world, and its 3 x nv Jacobian (into `J`, 3 x nv).
+/// Centre of mass of the moving bodies in the world (for a fixed base, the links welded to the
+/// world are left out, as Pinocchio does), and its 3 x nv Jacobian (into `J`, 3 x nv).
 Eigen::Vector3d centerOfMass(const RobotModel& model, const KinematicsData& data);
 void comJacobian(const RobotModel& model, KinematicsData& data, Eigen::Ref<Eigen::MatrixXd> J);
 
 /// One body's Jacobian at its centre of mass, rows [linear; angular] in world axes (6 x nv).
-void bodyComJacobian(const RobotModel& model, const KinematicsData& data, int body,
+void bodyComJacobian(const RobotModel& model, const KinematicsData& data, BodyIndex body,
                      Eigen::Ref<Eigen::MatrixXd> J);
 
 }  // namespace sot::dynamics

@@ -10,55 +10,31 @@ using spatial::RigidInertia;
 
 namespace {
 
-bool isFreeFlyer(const RobotModel& model, const Body& b) {
-  return b.joint >= 0 &&
-         model.joints[static_cast<std::size_t>(b.joint)].type == JointType::FreeFlyer;
-}
-
-int dofs(const RobotModel& model, const Body& b) {
-  return b.joint < 0 ? 0 : model.joints[static_cast<std::size_t>(b.joint)].nq;
-}
-
-int firstCoordinate(const RobotModel& model, const Body& b) {
-  return model.joints[static_cast<std::size_t>(b.joint)].q;
-}
-
-/// The free flyer's spatial motion [angular; linear] for v's base part (linear, angular).
-Vector6d freeFlyerMotion(const Eigen::Ref<const Eigen::VectorXd>& v, int q) {
-  Vector6d m;
-  m << v.segment<3>(q + 3), v.segment<3>(q);
-  return m;
-}
-
-/// S^T f for the free flyer: (force, moment), in v's order.
-Eigen::Matrix<double, 6, 1> freeFlyerForce(const Vector6d& f) {
-  Eigen::Matrix<double, 6, 1> out;
-  out << f.tail<3>(), f.head<3>();
-  return out;
-}
+template <class Joint>
+constexpr int nvOf = std::decay_t<Joint>::kNv;
 
 /// The joint's motion for velocities v: S v.
-Vector6d jointMotion(const RobotModel& model, const DynamicsData& data, std::size_t i,
-                     const Eigen::VectorXd& v) {
-  const Body& b = model.bodies[i];
-  if (b.joint < 0) return Vector6d::Zero();
-  const int q = firstCoordinate(model, b);
-  return isFreeFlyer(model, b) ? freeFlyerMotion(v, q) : Vector6d(data.S[i] * v(q));
+Vector6d jointMotion(const Body& b, const Eigen::VectorXd& v) {
+  return std::visit([&](const auto& joint) { return joint.motion(v.data() + b.idx); }, b.motion);
 }
 
 /// Gravity as an upward acceleration of the world frame.
 Vector6d worldAcceleration(double g) {
   Vector6d a = Vector6d::Zero();
-  a(5) = g;
+  a(2) = g;
   return a;
+}
+
+RigidInertia rigid(const Inertia& in) {
+  return RigidInertia::fromCentral(in.mass, in.com, in.rotational);
 }
 
 }  // namespace
 
 DynamicsData::DynamicsData(const RobotModel& model)
     : kin(model),
-      S(model.bodies.size(), Vector6d::Zero()),
       inertia(model.bodies.size()),
+      physical(model.bodies.size()),
       composite(model.bodies.size()),
       v(model.bodies.size()),
       a(model.bodies.size()),
@@ -71,15 +47,8 @@ DynamicsData::DynamicsData(const RobotModel& model)
       c(model.bodies.size()),
       u(model.bodies.size()) {
   for (std::size_t i = 0; i < model.bodies.size(); ++i) {
-    const Body& b = model.bodies[i];
-    inertia[i] = RigidInertia::fromInertia(b.inertia);
-    if (b.joint < 0 || isFreeFlyer(model, b)) continue;
-    const Joint& j = model.joints[static_cast<std::size_t>(b.joint)];
-    if (j.type == JointType::Prismatic) {
-      S[i].tail<3>() = j.axis;
-    } else {
-      S[i].head<3>() = j.axis;
-    }
+    inertia[i] = rigid(model.bodies[i].inertia);
+    physical[i] = rigid(model.bodies[i].physical);
   }
 }
 
@@ -93,31 +62,27 @@ void rnea(const RobotModel& model, DynamicsData& data, const Eigen::VectorXd& v,
   for (std::size_t i = 0; i < model.bodies.size(); ++i) {
     const Body& b = model.bodies[i];
     const Eigen::Isometry3d& x = data.kin.relative[i];
-    const Vector6d vj = jointMotion(model, data, i, v);
-    const Vector6d aj = jointMotion(model, data, i, a);
-    if (b.parent < 0) {
+    const Vector6d vj = jointMotion(b, v);
+    const Vector6d aj = jointMotion(b, a);
+    if (b.parent == kNone) {
       data.v[i] = vj;
       data.a[i] = motionToChild(x, worldAcc) + aj;
     } else {
-      const auto p = static_cast<std::size_t>(b.parent);
-      data.v[i] = motionToChild(x, data.v[p]) + vj;
-      data.a[i] = motionToChild(x, data.a[p]) + aj + crossMotion(data.v[i], vj);
+      data.v[i] = motionToChild(x, data.v[b.parent]) + vj;
+      data.a[i] = motionToChild(x, data.a[b.parent]) + aj + crossMotion(data.v[i], vj);
     }
     data.f[i] = data.inertia[i] * data.a[i] + crossForce(data.v[i], data.inertia[i] * data.v[i]);
   }
   for (std::size_t i = model.bodies.size(); i-- > 0;) {
     const Body& b = model.bodies[i];
-    if (b.joint >= 0) {
-      const int q = firstCoordinate(model, b);
-      if (isFreeFlyer(model, b)) {
-        tau.segment<6>(q) = freeFlyerForce(data.f[i]);
-      } else {
-        tau(q) = data.S[i].dot(data.f[i]);
-      }
-    }
-    if (b.parent >= 0) {
-      data.f[static_cast<std::size_t>(b.parent)] += forceToParent(data.kin.relative[i], data.f[i]);
-    }
+    std::visit(
+        [&](const auto& joint) {
+          constexpr int n = nvOf<decltype(joint)>;
+          if constexpr (n > 0)
+            tau.segment<n>(b.idx).noalias() = joint.subspace().transpose() * data.f[i];
+        },
+        b.motion);
+    if (b.parent != kNone) data.f[b.parent] += forceToParent(data.kin.relative[i], data.f[i]);
   }
 }
 
@@ -127,57 +92,46 @@ namespace {
 void abaVelocities(const RobotModel& model, DynamicsData& data, const Eigen::VectorXd& v) {
   for (std::size_t i = 0; i < model.bodies.size(); ++i) {
     const Body& b = model.bodies[i];
-    const Vector6d vj = jointMotion(model, data, i, v);
+    const Vector6d vj = jointMotion(b, v);
     data.X[i] = spatial::motionMatrix(data.kin.relative[i]);
-    data.v[i] =
-        b.parent < 0 ? vj : Vector6d(data.X[i] * data.v[static_cast<std::size_t>(b.parent)] + vj);
+    data.v[i] = b.parent == kNone ? vj : Vector6d(data.X[i] * data.v[b.parent] + vj);
     data.c[i] = crossMotion(data.v[i], vj);
-    data.articulated[i] = data.inertia[i].matrix();
-    data.bias[i] = crossForce(data.v[i], data.inertia[i] * data.v[i]);
+    data.articulated[i] = data.physical[i].matrix();
+    data.bias[i] = crossForce(data.v[i], data.physical[i] * data.v[i]);
   }
 }
 
-/// The free flyer's S as a matrix: v's (linear, angular) onto [angular; linear].
-Matrix6d freeFlyerSubspace() {
-  Matrix6d s = Matrix6d::Zero();
-  s.topRightCorner<3, 3>().setIdentity();
-  s.bottomLeftCorner<3, 3>().setIdentity();
-  return s;
+/// ABA's second pass for one body: its articulated inertia and bias force as its parent sees
+/// them through its joint (ia, pa), keeping U = I^A S, D^-1 and u for the third pass.
+template <class JointModel>
+void abaProject(const JointModel& joint, const Body& b, std::size_t i, DynamicsData& data,
+                const Eigen::VectorXd& tau, Matrix6d& ia, Vector6d& pa) {
+  constexpr int n = JointModel::kNv;
+  if constexpr (n > 0) {
+    const robotics::Subspace<n> S = joint.subspace();
+    const Eigen::Matrix<double, 6, n> Ui = data.articulated[i] * S;
+    const Eigen::Matrix<double, n, n> dinv = (S.transpose() * Ui).inverse();
+    const Eigen::Matrix<double, n, 1> ui = tau.segment<n>(b.idx) - S.transpose() * data.bias[i];
+    data.U[i].leftCols<n>() = Ui;
+    data.Dinv[i].topLeftCorner<n, n>() = dinv;
+    data.u[i].head<n>() = ui;
+    ia.noalias() -= Ui * dinv * Ui.transpose();
+    pa.noalias() += ia * data.c[i] + Ui * (dinv * ui);
+  } else {
+    pa.noalias() += ia * data.c[i];
+  }
 }
 
 /// ABA's second pass: articulated inertias and bias forces, leaves to root.
 void abaInertias(const RobotModel& model, DynamicsData& data, const Eigen::VectorXd& tau) {
   for (std::size_t i = model.bodies.size(); i-- > 0;) {
     const Body& b = model.bodies[i];
-    const int n = dofs(model, b);
     Matrix6d ia = data.articulated[i];
     Vector6d pa = data.bias[i];
-    if (n == 1) {
-      // One degree of freedom: D is a scalar.
-      const Vector6d& S = data.S[i];
-      const Vector6d Ui = data.articulated[i] * S;
-      const double dinv = 1.0 / S.dot(Ui);
-      const double ui = tau(firstCoordinate(model, b)) - S.dot(data.bias[i]);
-      data.U[i].col(0) = Ui;
-      data.Dinv[i](0, 0) = dinv;
-      data.u[i](0) = ui;
-      ia.noalias() -= dinv * Ui * Ui.transpose();
-      pa.noalias() += ia * data.c[i] + (dinv * ui) * Ui;
-    } else if (n == 6) {
-      // The free flyer: S is a permutation, D is the whole articulated inertia.
-      const Matrix6d S = freeFlyerSubspace();
-      data.U[i].noalias() = data.articulated[i] * S;
-      data.Dinv[i] = (S.transpose() * data.U[i]).inverse();
-      data.u[i] = tau.segment<6>(firstCoordinate(model, b)) - S.transpose() * data.bias[i];
-      ia.noalias() -= data.U[i] * data.Dinv[i] * data.U[i].transpose();
-      pa.noalias() += ia * data.c[i] + data.U[i] * (data.Dinv[i] * data.u[i]);
-    } else {
-      pa.noalias() += ia * data.c[i];
-    }
-    if (b.parent < 0) continue;
-    const auto p = static_cast<std::size_t>(b.parent);
-    data.articulated[p].noalias() += data.X[i].transpose() * ia * data.X[i];
-    data.bias[p].noalias() += data.X[i].transpose() * pa;
+    std::visit([&](const auto& joint) { abaProject(joint, b, i, data, tau, ia, pa); }, b.motion);
+    if (b.parent == kNone) continue;
+    data.articulated[b.parent].noalias() += data.X[i].transpose() * ia * data.X[i];
+    data.bias[b.parent].noalias() += data.X[i].transpose() * pa;
   }
 }
 
@@ -190,18 +144,19 @@ void aba(const RobotModel& model, DynamicsData& data, const Eigen::VectorXd& v,
   const Vector6d worldAcc = worldAcceleration(g);
   for (std::size_t i = 0; i < model.bodies.size(); ++i) {
     const Body& b = model.bodies[i];
-    const int n = dofs(model, b);
-    const Vector6d ap = b.parent < 0 ? worldAcc : data.a[static_cast<std::size_t>(b.parent)];
+    const Vector6d& ap = b.parent == kNone ? worldAcc : data.a[b.parent];
     data.a[i] = data.X[i] * ap + data.c[i];
-    if (n == 0) continue;
-    const int q = firstCoordinate(model, b);
-    if (n == 1) {
-      a(q) = data.Dinv[i](0, 0) * (data.u[i](0) - data.U[i].col(0).dot(data.a[i]));
-      data.a[i] += data.S[i] * a(q);
-    } else {
-      a.segment<6>(q) = data.Dinv[i] * (data.u[i] - data.U[i].transpose() * data.a[i]);
-      data.a[i] += freeFlyerMotion(a, q);
-    }
+    std::visit(
+        [&](const auto& joint) {
+          constexpr int n = nvOf<decltype(joint)>;
+          if constexpr (n > 0) {
+            a.segment<n>(b.idx) =
+                data.Dinv[i].topLeftCorner<n, n>() *
+                (data.u[i].head<n>() - data.U[i].leftCols<n>().transpose() * data.a[i]);
+            data.a[i] += joint.subspace() * a.segment<n>(b.idx);
+          }
+        },
+        b.motion);
   }
 }
 
@@ -210,12 +165,9 @@ namespace {
 /// Each body's velocity (its own frame) for joint velocities v, into data.v.
 void bodyVelocities(const RobotModel& model, DynamicsData& data, const Eigen::VectorXd& v) {
   for (std::size_t i = 0; i < model.bodies.size(); ++i) {
-    const int p = model.bodies[i].parent;
-    const Vector6d vj = jointMotion(model, data, i, v);
-    data.v[i] =
-        p < 0 ? vj
-              : Vector6d(motionToChild(data.kin.relative[i], data.v[static_cast<std::size_t>(p)]) +
-                         vj);
+    const BodyIndex p = model.bodies[i].parent;
+    const Vector6d vj = jointMotion(model.bodies[i], v);
+    data.v[i] = p == kNone ? vj : Vector6d(motionToChild(data.kin.relative[i], data.v[p]) + vj);
   }
 }
 
@@ -223,28 +175,20 @@ void bodyVelocities(const RobotModel& model, DynamicsData& data, const Eigen::Ve
 void compositeInertias(const RobotModel& model, DynamicsData& data) {
   for (std::size_t i = 0; i < model.bodies.size(); ++i) data.composite[i] = data.inertia[i];
   for (std::size_t i = model.bodies.size(); i-- > 0;) {
-    const int p = model.bodies[i].parent;
-    if (p < 0) continue;
-    data.composite[static_cast<std::size_t>(p)] += data.composite[i].toParent(data.kin.relative[i]);
+    const BodyIndex p = model.bodies[i].parent;
+    if (p != kNone) data.composite[p] += data.composite[i].toParent(data.kin.relative[i]);
   }
 }
 
-/// A spatial force [moment; force] in the frame of a body at `pose`, as (force; moment about
+/// A spatial force [force; moment] in the frame of a body at `pose`, as (force; moment about
 /// `point`) in world axes.
 Vector6d worldWrench(const Eigen::Isometry3d& pose, const Vector6d& f,
                      const Eigen::Vector3d& point) {
   Vector6d out;
-  out.head<3>() = pose.linear() * f.tail<3>();
+  out.head<3>() = pose.linear() * f.head<3>();
   out.tail<3>() =
-      pose.linear() * f.head<3>() + (pose.translation() - point).cross(out.head<3>().eval());
+      pose.linear() * f.tail<3>() + (pose.translation() - point).cross(out.head<3>().eval());
   return out;
-}
-
-/// The free flyer's unit motions, v's order: linear x, y, z then angular x, y, z.
-Vector6d freeFlyerUnit(int k) {
-  Vector6d m = Vector6d::Zero();
-  m(k < 3 ? k + 3 : k - 3) = 1.0;
-  return m;
 }
 
 }  // namespace
@@ -264,33 +208,35 @@ void centroidalMatrix(const RobotModel& model, DynamicsData& data, Eigen::Ref<Ei
   const Eigen::Vector3d c = centerOfMass(model, data.kin);
   for (std::size_t i = 0; i < model.bodies.size(); ++i) {
     const Body& b = model.bodies[i];
-    if (b.joint < 0) continue;
-    const int q = firstCoordinate(model, b);
-    const Eigen::Isometry3d& pose = data.kin.bodyPose[i];
-    if (isFreeFlyer(model, b)) {
-      for (int k = 0; k < 6; ++k) {
-        A.col(q + k) = worldWrench(pose, data.composite[i] * freeFlyerUnit(k), c);
-      }
-    } else {
-      A.col(q) = worldWrench(pose, data.composite[i] * data.S[i], c);
-    }
+    std::visit(
+        [&](const auto& joint) {
+          constexpr int n = nvOf<decltype(joint)>;
+          if constexpr (n > 0) {
+            const robotics::Subspace<n> S = joint.subspace();
+            for (int k = 0; k < n; ++k) {
+              A.col(b.idx + k) = worldWrench(data.kin.bodyPose[i], data.composite[i] * S.col(k), c);
+            }
+          }
+        },
+        b.motion);
   }
 }
 
 namespace {
 
-/// M's rows of body j's joint against the force F of another joint's unit motion, seen in j.
-void massEntries(const RobotModel& model, const DynamicsData& data, std::size_t j,
-                 const Vector6d& F, int column, Eigen::Ref<Eigen::MatrixXd> M) {
-  const Body& b = model.bodies[j];
-  if (b.joint < 0) return;
-  const int q = firstCoordinate(model, b);
-  if (isFreeFlyer(model, b)) {
-    M.block<6, 1>(q, column) = freeFlyerForce(F);
-    M.block<1, 6>(column, q) = M.block<6, 1>(q, column).transpose();
-  } else {
-    M(q, column) = M(column, q) = data.S[j].dot(F);
-  }
+/// The entries of body j's joint against the force F of another coordinate's unit motion, seen
+/// in j: rows of M at j's coordinates in `column`, and their mirror.
+void massEntries(const Body& b, const Vector6d& F, Eigen::Index column,
+                 Eigen::Ref<Eigen::MatrixXd> M) {
+  std::visit(
+      [&](const auto& joint) {
+        constexpr int n = nvOf<decltype(joint)>;
+        if constexpr (n > 0) {
+          M.block<n, 1>(b.idx, column).noalias() = joint.subspace().transpose() * F;
+          M.block<1, n>(column, b.idx) = M.block<n, 1>(b.idx, column).transpose();
+        }
+      },
+      b.motion);
 }
 
 }  // namespace
@@ -300,25 +246,25 @@ void crba(const RobotModel& model, DynamicsData& data, Eigen::Ref<Eigen::MatrixX
   compositeInertias(model, data);
   for (std::size_t i = model.bodies.size(); i-- > 0;) {
     const Body& b = model.bodies[i];
-    const int n = dofs(model, b);
-    if (n == 0) continue;
-    const int qi = firstCoordinate(model, b);
-    for (int k = 0; k < n; ++k) {
-      // F: the subtree's force for unit motion of this coordinate, carried up the chain.
-      const Vector6d s = n == 6 ? freeFlyerUnit(k) : data.S[i];
-      Vector6d F = data.composite[i] * s;
-      const int column = qi + k;
-      if (n == 6) {
-        M.block<6, 1>(qi, column) = freeFlyerForce(F);
-      } else {
-        M(qi, qi) = s.dot(F);
-      }
-      for (std::size_t j = i; model.bodies[j].parent >= 0;) {
-        F = forceToParent(data.kin.relative[j], F);
-        j = static_cast<std::size_t>(model.bodies[j].parent);
-        massEntries(model, data, j, F, column, M);
-      }
-    }
+    std::visit(
+        [&](const auto& joint) {
+          constexpr int n = nvOf<decltype(joint)>;
+          if constexpr (n > 0) {
+            const robotics::Subspace<n> S = joint.subspace();
+            for (int k = 0; k < n; ++k) {
+              // F: the subtree's force for unit motion of this coordinate, carried up the chain.
+              Vector6d F = data.composite[i] * S.col(k);
+              const Eigen::Index column = b.idx + k;
+              M.block<n, 1>(b.idx, column).noalias() = S.transpose() * F;
+              for (std::size_t j = i; model.bodies[j].parent != kNone;) {
+                F = forceToParent(data.kin.relative[j], F);
+                j = model.bodies[j].parent;
+                massEntries(model.bodies[j], F, column, M);
+              }
+            }
+          }
+        },
+        b.motion);
   }
 }
 

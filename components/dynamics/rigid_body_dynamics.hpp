@@ -3,24 +3,27 @@
 #include <Eigen/Core>
 #include <vector>
 
-#include "kinematics.hpp"
-#include "spatial.hpp"
+#include <robotics/spatial.hpp>
 
-// Featherstone's recursive algorithms on spatial vectors ([angular; linear], each body in its
-// own frame): inverse dynamics (RNEA) and the joint-space inertia matrix (CRBA). Velocities and
-// accelerations follow the contract's v: the base's linear then angular parts, in the base
-// frame, then the joints. Buffers live in DynamicsData, sized once; nothing allocates.
+#include "kinematics.hpp"
+
+// Featherstone's recursive algorithms on spatial vectors ([linear; angular], each body in its
+// own frame, docs/conventions.md): inverse dynamics (RNEA), forward dynamics (ABA) and the
+// joint-space inertia matrix (CRBA). Each body's joint model gives its motion subspace, so the
+// free flyer (S = I: v's base part is the base's body twist) needs no special case. Buffers
+// live in DynamicsData, sized once; nothing allocates.
 
 namespace sot::dynamics {
 
-using Vector6d = spatial::Vector6d;
-using Matrix6d = spatial::Matrix6d;
+namespace spatial = robotics::spatial;
+using Vector6d = robotics::Vector6;
+using Matrix6d = robotics::Matrix6;
 
 struct DynamicsData {
   explicit DynamicsData(const RobotModel& model);
   KinematicsData kin;                            ///< poses; `relative` is each body's transform X
-  std::vector<Vector6d> S;                       ///< motion subspace of one-degree joints
   std::vector<spatial::RigidInertia> inertia;    ///< each body's, in its frame
+  std::vector<spatial::RigidInertia> physical;   ///< the same made physical (forward dynamics)
   std::vector<spatial::RigidInertia> composite;  ///< its subtree's (CRBA, centroidal matrix)
   std::vector<Vector6d> v, a, f;                 ///< body velocities, accelerations, forces
   std::vector<Matrix6d> X;                       ///< ABA's motion transforms as matrices
@@ -37,7 +40,8 @@ void rnea(const RobotModel& model, DynamicsData& data, const Eigen::VectorXd& v,
           const Eigen::VectorXd& a, Eigen::Ref<Eigen::VectorXd> tau, double g = 9.81);
 
 /// Forward dynamics: the accelerations a with M a + b(q, v) = tau (Featherstone's
-/// articulated-body algorithm); after updateTransforms.
+/// articulated-body algorithm), with the bodies' physical inertias (a massless moving subtree
+/// gets the model's regularising mass: Body::physical); after updateTransforms.
 void aba(const RobotModel& model, DynamicsData& data, const Eigen::VectorXd& v,
          const Eigen::VectorXd& tau, Eigen::Ref<Eigen::VectorXd> a, double g = 9.81);
 

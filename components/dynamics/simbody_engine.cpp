@@ -3,6 +3,7 @@
 #include "simbody_engine.hpp"
 
 #include <map>
+#include <set>
 #include <utility>
 
 #include "simbody_system.hpp"
@@ -21,8 +22,8 @@ using simbody_detail::Vec3;
 
 constexpr double kGravity = 9.81;
 
-/// u = T v, between Simbody's mobility speeds u and the contract's v: a permutation of the joint
-/// speeds and, with a free flyer, the base's rotation R (Free's u is [angular; linear] in
+/// u = T v, between Simbody's mobility speeds u and the v of docs/conventions.md: a permutation of
+/// the joint speeds and, with a free flyer, the base's rotation R (Free's u is [angular; linear] in
 /// Ground, v's base part (linear, angular) in the base frame). T is orthogonal (T^-1 = T^T), and
 /// applying it entry by entry costs O(nv) per vector, so that the conversions do not weigh on
 /// the Simbody timings.
@@ -89,6 +90,9 @@ class SimbodyEngine final : public Engine {
                                                                        : "");
       if (link == builder.links.end()) mismatch(urdfPath, f.name);
       frames_[{f.kind, f.name}] = link->second;
+      if (!model_->floatingBase && f.kind == Frame::Kind::Link && f.body == 0) {
+        welded_.insert(link->second);
+      }
     }
     state_ = system_.realizeTopology();
     system_.realizeModel(state_);
@@ -161,8 +165,19 @@ class SimbodyEngine final : public Engine {
     J.bottomRows<3>() = rt * J.bottomRows<3>();
   }
 
+  // As the native engine (and Pinocchio), the links welded to the world do not count.
   Eigen::Vector3d centerOfMass() override {
-    return toEigen(matter_.calcSystemMassCenterLocationInGround(state_));
+    Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+    double total = 0;
+    for (MobilizedBodyIndex b(1); b < matter_.getNumBodies(); ++b) {
+      if (welded_.count(b) != 0) continue;
+      const MobilizedBody& body = matter_.getMobilizedBody(b);
+      const double m = body.getBodyMass(state_);
+      sum += m * toEigen(body.findStationLocationInGround(state_,
+                                                          body.getBodyMassCenterStation(state_)));
+      total += m;
+    }
+    return total > 0 ? Eigen::Vector3d(sum / total) : sum;
   }
 
   void comJacobian(Eigen::Ref<Eigen::MatrixXd> J) override {
@@ -171,13 +186,14 @@ class SimbodyEngine final : public Engine {
     std::vector<double> masses;
     for (MobilizedBodyIndex b(1); b < matter_.getNumBodies(); ++b) {
       const MobilizedBody& body = matter_.getMobilizedBody(b);
-      if (body.getBodyMass(state_) <= 0) continue;
+      if (body.getBodyMass(state_) <= 0 || welded_.count(b) != 0) continue;
       bodies.push_back(b);
       stations.push_back(body.getBodyMassCenterStation(state_));
       masses.push_back(body.getBodyMass(state_));
     }
     J.setZero();
-    const double total = matter_.calcSystemMass(state_);
+    double total = 0;
+    for (const double m : masses) total += m;
     if (bodies.empty() || total <= 0) return;
     SimTK::Matrix js;  // 3 rows per station, Ground axes
     matter_.calcStationJacobian(state_, bodies, stations, js);
@@ -283,11 +299,15 @@ class SimbodyEngine final : public Engine {
     return out;
   }
 
-  /// Simbody's central momentum is [angular; linear]: reordered (linear; angular).
-  Vector6d momentum() const {
+  /// Simbody's central momentum is [angular; linear] about the centre of mass of every body:
+  /// reordered (linear; angular), the moment taken about the centre of mass of the moving bodies
+  /// (they differ for a fixed base, whose welded links do not count).
+  Vector6d momentum() {
     const SimTK::SpatialVec h = matter_.calcSystemCentralMomentum(state_);
+    const Eigen::Vector3d all = toEigen(matter_.calcSystemMassCenterLocationInGround(state_));
     Vector6d out;
     out << toEigen(h[1]), toEigen(h[0]);
+    out.tail<3>() += (all - centerOfMass()).cross(out.head<3>().eval());
     return out;
   }
 
@@ -299,6 +319,7 @@ class SimbodyEngine final : public Engine {
   SimTK::Force::DiscreteForces applied_{forces_, matter_};
   SimTK::State state_;
   std::map<std::pair<Frame::Kind, std::string>, MobilizedBodyIndex> frames_;
+  std::set<MobilizedBodyIndex> welded_;  ///< links welded to the world (fixed base)
   std::vector<std::pair<MobilizedBodyIndex, int>> jointBodies_;  ///< body, its index in q and v
   MobilizedBodyIndex base_;
   VelocityMap map_;

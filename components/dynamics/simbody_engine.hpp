@@ -7,9 +7,9 @@
 
 // The Simbody twin of the native engine: the same queries, computed by Simbody's
 // SimbodyMatterSubsystem on a multibody system built from the URDF itself (fixed joints kept as
-// welds), mapped onto the contract's conventions. It allocates on every query and throws on a
-// non-finite q: it is for cross-checks and the world's physics, not for the real-time path.
-// No Simbody header here: simbody_engine.cpp is the only translation unit that includes one.
+// welds), mapped onto the conventions of docs/conventions.md. It allocates on every query and
+// throws on a non-finite q: it is for cross-checks and the world's physics, not for the real-time
+// path. No Simbody header here: simbody_engine.cpp is the only translation unit that includes one.
 
 namespace sot::dynamics {
 

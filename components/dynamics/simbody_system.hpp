@@ -61,58 +61,16 @@ inline Transform toSim(const urdf::Pose& p) {
   return Transform(Rotation(q), Vec3(p.position.x, p.position.y, p.position.z));
 }
 
-/// Mass, centre of mass and inertia about the centre of mass, in a link's frame.
-struct LinkInertia {
-  double mass = 0.0;
-  Eigen::Vector3d com = Eigen::Vector3d::Zero();
-  Eigen::Matrix3d central = Eigen::Matrix3d::Zero();
-};
-
-inline LinkInertia urdfInertia(const urdf::Link& link) {
-  LinkInertia out;
-  if (!link.inertial) return out;
-  const urdf::Inertial& in = *link.inertial;
-  const Transform x = toSim(in.origin);
-  const Eigen::Matrix3d r = toEigen(x.R());
-  Eigen::Matrix3d i;
-  i << in.ixx, in.ixy, in.ixz, in.ixy, in.iyy, in.iyz, in.ixz, in.iyz, in.izz;
-  out.mass = in.mass;
-  out.com = toEigen(x.p());
-  out.central = r * i * r.transpose();
-  return out;
-}
+using LinkInertia = robotics::Inertia;
 
 /// Simbody wants the inertia about the body origin: the parallel-axis rule.
 inline SimTK::MassProperties massProperties(const LinkInertia& in) {
   if (in.mass <= 0) return SimTK::MassProperties(0, Vec3(0), SimTK::Inertia(0));
   const Eigen::Vector3d& c = in.com;
   const Eigen::Matrix3d o =
-      in.central + in.mass * (c.squaredNorm() * Eigen::Matrix3d::Identity() - c * c.transpose());
+      in.rotational + in.mass * (c.squaredNorm() * Eigen::Matrix3d::Identity() - c * c.transpose());
   const SimTK::SymMat33 sym(o(0, 0), o(1, 0), o(1, 1), o(2, 0), o(2, 1), o(2, 2));
   return SimTK::MassProperties(in.mass, toSim(c), SimTK::Inertia(sym));
-}
-
-inline std::string num(double v) {
-  std::ostringstream s;
-  s << v;
-  return s.str();
-}
-
-/// What Simbody cannot represent, or "". Debian's Simbody checks (it is built without NDEBUG)
-/// every inertia it re-expresses in Ground, at each realize(Position), and throws when one breaks
-/// the triangle inequality: at whichever configuration turns it the wrong way. The model accepts
-/// such inertias within its triangleTolerance (TALOS, Romeo): they are refused here, up front.
-inline std::string unrepresentable(const std::string& link, const LinkInertia& in) {
-  const std::string who = "link \"" + link + "\": ";
-  if (in.mass <= 0) {
-    return in.central.cwiseAbs().maxCoeff() > 0 ? who + "Simbody has no inertia without mass" : "";
-  }
-  const Eigen::Vector3d m =
-      Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(in.central).eigenvalues();
-  if (m(2) <= m(0) + m(1) + 1e-12 * m.cwiseAbs().sum()) return "";
-  return who +
-         "Simbody refuses an inertia that breaks the triangle inequality (principal moments " +
-         num(m(0)) + ", " + num(m(1)) + ", " + num(m(2)) + ")";
 }
 
 /// Builds the multibody system from the URDF: one Simbody body per link, a Pin, Slider or Weld
@@ -122,6 +80,9 @@ class SystemBuilder {
   SystemBuilder(const RobotModel& model, const urdf::ModelInterface& urdf,
                 SimTK::SimbodyMatterSubsystem& matter)
       : model_(model), urdf_(urdf), matter_(matter) {
+    for (const Frame& f : model_.frames) {
+      if (f.kind == Frame::Kind::Link) given_[f.name] = robotics::physicalInertia(f.inertia);
+    }
     regularised();
   }
 
@@ -146,37 +107,31 @@ class SystemBuilder {
   std::map<std::string, MobilizedBodyIndex> joints;  ///< moving URDF joint -> the body it moves
 
  private:
-  /// The model's `regularise` option gives the moving bodies that carry no mass a small one.
-  /// Such a body is a group of massless links in the URDF: its first link gets the model's
-  /// regularised inertia, the others none, so that both engines simulate the same robot.
+  /// The model gives the moving bodies that carry no mass a small one (Body::physical). Such a
+  /// body is a group of massless links in the URDF: its first link gets that inertia, the
+  /// others none, so that both engines simulate the same robot.
   void regularised() {
     for (std::size_t b = 0; b < model_.bodies.size(); ++b) {
       const Body& body = model_.bodies[b];
-      double mass = 0;
-      const Frame* own = nullptr;
+      const Frame* own = model_.findFrame(body.name);
+      double linkMass = 0;
       for (const Frame& f : model_.frames) {
-        if (f.kind != Frame::Kind::Link || f.body != static_cast<int>(b)) continue;
-        const urdf::LinkConstSharedPtr l = urdf_.getLink(f.name);
-        if (l) mass += urdfInertia(*l).mass;
-        if (f.name == body.name) own = &f;
+        if (f.kind == Frame::Kind::Link && f.body == b) linkMass += f.inertia.mass;
       }
-      if (mass > 0 || body.inertia.mass <= 0 || own == nullptr) continue;
+      if (linkMass > 0 || body.physical.mass <= 0 || own == nullptr) continue;
       for (const Frame& f : model_.frames) {
-        if (f.kind == Frame::Kind::Link && f.body == static_cast<int>(b)) given_[f.name] = {};
+        if (f.kind == Frame::Kind::Link && f.body == b) given_[f.name] = {};
       }
       // The body's inertia, seen from its first link's frame.
-      const Eigen::Isometry3d toLink = own->placement.inverse();
-      given_[body.name] = {body.inertia.mass, toLink * body.inertia.com,
-                           toLink.linear() * body.inertia.rotational * toLink.linear().transpose()};
+      given_[body.name] = body.physical.transformed(own->placement.inverse());
     }
   }
 
   SimTK::MassProperties massOf(const urdf::Link& link) {
     const auto it = given_.find(link.name);
-    const LinkInertia in = it != given_.end() ? it->second : urdfInertia(link);
-    const std::string issue = unrepresentable(link.name, in);
-    if (!issue.empty()) {
-      issues_.push_back(issue);
+    const LinkInertia in = it != given_.end() ? it->second : LinkInertia{};
+    if (in.mass <= 0 && in.rotational.cwiseAbs().maxCoeff() > 0) {
+      issues_.push_back("link \"" + link.name + "\": Simbody has no inertia without mass");
       return massProperties(LinkInertia{});
     }
     return massProperties(in);

@@ -9,4 +9,5 @@ sot_add_plugin(features SOURCES
   feature_com.cpp
   feature_visual_point.cpp
   feature_joint_limits.cpp
-  plugin.cpp)
+  plugin.cpp
+  LINK sot_robotics)

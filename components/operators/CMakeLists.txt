@@ -8,5 +8,5 @@ sot_add_plugin(operators SOURCES
   oscillator.cpp
   plugin.cpp
   pose_ops.cpp
-  rotation.cpp
-  selection_ops.cpp)
+  selection_ops.cpp
+  LINK sot_robotics)

@@ -9,10 +9,10 @@
 
 namespace sot::solver {
 
-/// sot-core's SOT (contract section 7): a stack of tasks in priority order solved for the
-/// joint velocities, `control` (nv). A task is any entity with outputs `jacobian` (m x nv) and
-/// `task` (m: the level J qdot = task) or `taskMin` and `taskMax` (m: the level taskMin <=
-/// J qdot <= taskMax). Pushing one creates managed inputs `jacobian:NAME` and `task:NAME` (or
+/// sot-core's SOT (docs/components/*.md; sot-core's names): a stack of tasks in priority order
+/// solved for the joint velocities, `control` (nv). A task is any entity with outputs `jacobian` (m
+/// x nv) and `task` (m: the level J qdot = task) or `taskMin` and `taskMax` (m: the level taskMin
+/// <= J qdot <= taskMax). Pushing one creates managed inputs `jacobian:NAME` and `task:NAME` (or
 /// `taskMin:NAME`, `taskMax:NAME`) plugged to it. With `state` and the joint limits plugged,
 /// position limits over one period and velocity limits form a level above every task; `q0`, when
 /// set, is followed in what the tasks leave free (docs/components/solver.md).

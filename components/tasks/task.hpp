@@ -6,9 +6,9 @@
 
 namespace sot::tasks {
 
-/// sot-core's Task (contract section 7): stacks the errors and Jacobians of its features and
-/// asks for their exponential decrease, task = -controlGain * error (- errorTimeDerivative with
-/// feed-forward): the equality level J qdot = task of the solver.
+/// sot-core's Task (docs/components/*.md; sot-core's names): stacks the errors and Jacobians of its
+/// features and asks for their exponential decrease, task = -controlGain * error (-
+/// errorTimeDerivative with feed-forward): the equality level J qdot = task of the solver.
 class Task : public FeatureTask {
  public:
   static constexpr const char* kDoc =

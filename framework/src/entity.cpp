@@ -79,7 +79,7 @@ Value Entity::call(const std::string& command, const ValueList& args) {
 }
 
 EntityInfo Entity::describe() const {
-  EntityInfo info{name_, type_, doc_, {}, {}};
+  EntityInfo info{name_, type_, doc_, {}, {}, warnings_};
   for (const SignalBase* s : signals_) {
     std::string source = s->source() ? s->source()->fullName() : std::string();
     info.signals.push_back({s->name(), s->direction(), s->type(), s->status(), source, s->time()});

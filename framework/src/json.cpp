@@ -190,11 +190,13 @@ json toJson(const EntityInfo& info) {
     commands.push_back(
         {{"name", c.name}, {"doc", c.doc}, {"args", args}, {"returns", typeName(c.returns)}});
   }
-  return {{"name", info.name},
-          {"type", info.type},
-          {"doc", info.doc},
-          {"signals", signals},
-          {"commands", commands}};
+  json out = {{"name", info.name},
+              {"type", info.type},
+              {"doc", info.doc},
+              {"signals", signals},
+              {"commands", commands}};
+  if (!info.warnings.empty()) out["warnings"] = info.warnings;
+  return out;
 }
 
 json graphToJson(const Pool& pool) {

@@ -13,10 +13,10 @@
 // Engines: `native` is makeNativeEngine (through the Engine interface: setPosition, then the
 // queries), `free` the same algorithms through the free functions (forwardKinematics alone
 // where the kinematics suffice, updateTransforms before crba and rnea), `kdl` KDL 1.5 on a tree
-// built from the same model (kdl_tree.hpp), its results converted to the contract's conventions
-// inside the timed loop, and `simbody` makeSimbodyEngine. Before timing, a check requires every
-// engine to agree with the native one on what is timed (op-point poses and Jacobians to 1e-9, and
-// the CoM, its Jacobian, M and b); the benchmark aborts otherwise.
+// built from the same model (kdl_tree.hpp), its results converted to the conventions of
+// docs/conventions.md inside the timed loop, and `simbody` makeSimbodyEngine. Before timing, a
+// check requires every engine to agree with the native one on what is timed (op-point poses and
+// Jacobians to 1e-9, and the CoM, its Jacobian, M and b); the benchmark aborts otherwise.
 #include <benchmark/benchmark.h>
 #include <unistd.h>
 
@@ -289,8 +289,7 @@ int main(int argc, char** argv) {
   {
     dyn::ModelOptions corpus;  // as the tests load the published models
     corpus.floatingBase = true;
-    corpus.regularise = 1e-6;
-    corpus.triangleTolerance = 10.0;
+    corpus.regularisingMass = 1e-6;
     std::filesystem::path talos =
         std::filesystem::path(SOT_ROBOTS_CORPUS) / "talos_data/talos_reduced.urdf";
     // Simbody refuses TALOS's gripper-motor inertias (triangle inequality): every engine then

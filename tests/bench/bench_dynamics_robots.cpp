@@ -20,9 +20,9 @@ std::string lower(std::string s) {
   return s;
 }
 
-int depth(const dyn::RobotModel& m, int body) {
+int depth(const dyn::RobotModel& m, dyn::BodyIndex body) {
   int d = 0;
-  for (int b = body; b >= 0; b = m.bodies[static_cast<std::size_t>(b)].parent) ++d;
+  for (dyn::BodyIndex b = body; b != dyn::kNone; b = m.bodies[b].parent) ++d;
   return d;
 }
 

@@ -2,8 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
-#include <free_flyer.hpp>
 #include <lie.hpp>
+#include <robotics/lie.hpp>
 #include <rotation.hpp>
 #include <sot/error.hpp>
 #include <string>
@@ -204,7 +204,7 @@ void DirectHumanoid::integrate() {
   v_ = u_;
   Vector& v = v_;
   for (Eigen::Index i = kFreeFlyer; i < v.size(); ++i) v(i) = std::clamp(v(i), -vmax_(i), vmax_(i));
-  device::integrateFreeFlyer(q_.head<6>(), v.head<3>(), v.segment<3>(3), period_);
+  robotics::integrateRpyPose(q_.head<6>(), v.head<6>(), period_);
   for (Eigen::Index i = kFreeFlyer; i < q_.size(); ++i) {
     q_(i) = std::min(std::max(q_(i) + period_ * v(i), lower_(i)), upper_(i));
   }

@@ -59,9 +59,8 @@ KdlModel::KdlModel(const RobotModel& model, const std::vector<const dynamics::Fr
     const std::string name = "body:" + b.name;
     kdl.bodySegment[i] = name;
     const KDL::RigidBodyInertia inertia = toKdl(b.inertia);
-    if (b.parent < 0) {
-      if (b.joint >= 0 &&
-          model.joints[static_cast<std::size_t>(b.joint)].type == JointType::FreeFlyer) {
+    if (b.parent == dynamics::kNone) {
+      if (b.joint != dynamics::kNone && model.joints[b.joint].type == JointType::FreeFlyer) {
         // World -> x -> y -> z -> yaw -> pitch -> roll, the last segment being the base.
         add(kdl, KDL::Segment("base:x", KDL::Joint("base:x", KDL::Joint::TransX)), "world");
         add(kdl, KDL::Segment("base:y", KDL::Joint("base:y", KDL::Joint::TransY)), "base:x");
@@ -73,7 +72,7 @@ KdlModel::KdlModel(const RobotModel& model, const std::vector<const dynamics::Fr
             KDL::Segment(name, KDL::Joint("base:roll", KDL::Joint::RotX), KDL::Frame::Identity(),
                          inertia),
             "base:pitch");
-        kdl.baseQ = model.joints[static_cast<std::size_t>(b.joint)].q;
+        kdl.baseQ = static_cast<int>(model.joints[b.joint].q);
       } else {
         // The native kinematics put a fixed root at the world's origin.
         add(kdl, KDL::Segment(name, KDL::Joint(KDL::Joint::Fixed), KDL::Frame::Identity(), inertia),
@@ -81,13 +80,13 @@ KdlModel::KdlModel(const RobotModel& model, const std::vector<const dynamics::Fr
       }
       continue;
     }
-    const std::string& hook = kdl.bodySegment[static_cast<std::size_t>(b.parent)];
-    if (b.joint < 0) {
+    const std::string& hook = kdl.bodySegment[b.parent];
+    if (b.joint == dynamics::kNone) {
       add(kdl, KDL::Segment(name, KDL::Joint(KDL::Joint::Fixed), toKdl(b.placement), inertia),
           hook);
       continue;
     }
-    const Joint& j = model.joints[static_cast<std::size_t>(b.joint)];
+    const Joint& j = model.joints[b.joint];
     if (j.type == JointType::FreeFlyer) throw std::runtime_error("free flyer below the root");
     const Eigen::Vector3d axis = b.placement.linear() * j.axis;  // in the parent body
     const KDL::Joint joint(
@@ -97,7 +96,7 @@ KdlModel::KdlModel(const RobotModel& model, const std::vector<const dynamics::Fr
   }
   for (const dynamics::Frame* f : frames) {
     add(kdl, KDL::Segment(frameSegmentName(*f), KDL::Joint(KDL::Joint::Fixed), toKdl(f->placement)),
-        kdl.bodySegment[static_cast<std::size_t>(f->body)]);
+        kdl.bodySegment[f->body]);
   }
 
   kdl.nj = kdl.tree.getNrOfJoints();
@@ -113,12 +112,10 @@ KdlModel::KdlModel(const RobotModel& model, const std::vector<const dynamics::Fr
       const char* names[6] = {"base:x", "base:y", "base:z", nullptr, "base:pitch", "base:yaw"};
       for (int k = 0; k < 6; ++k) {
         kdl.kdlIndex[static_cast<std::size_t>(j.q + k)] =
-            names[k] != nullptr ? qnr(names[k])
-                                : qnr(kdl.bodySegment[static_cast<std::size_t>(j.body)]);
+            names[k] != nullptr ? qnr(names[k]) : qnr(kdl.bodySegment[j.body]);
       }
     } else {
-      kdl.kdlIndex[static_cast<std::size_t>(j.q)] =
-          qnr(kdl.bodySegment[static_cast<std::size_t>(j.body)]);
+      kdl.kdlIndex[static_cast<std::size_t>(j.q)] = qnr(kdl.bodySegment[j.body]);
     }
   }
 
@@ -135,9 +132,9 @@ KdlModel::KdlModel(const RobotModel& model, const std::vector<const dynamics::Fr
     }
   }
   for (std::size_t i = 0; i < model.bodies.size(); ++i) {
-    const int p = model.bodies[i].parent;
+    const dynamics::BodyIndex p = model.bodies[i].parent;
     kdl.bodyWalk.push_back(
-        push(kdl.bodySegment[i], p < 0 ? chainEnd : kdl.bodyWalk[static_cast<std::size_t>(p)]));
+        push(kdl.bodySegment[i], p == dynamics::kNone ? chainEnd : kdl.bodyWalk[p]));
   }
 }
 
@@ -153,7 +150,7 @@ Matrix6d baseVelocityMap(const KdlModel& kdl, const Eigen::VectorXd& q) {
   const double roll = q(kdl.baseQ + 3);
   const double pitch = q(kdl.baseQ + 4);
   const double yaw = q(kdl.baseQ + 5);
-  const Eigen::Matrix3d R = dynamics::rotationFromRpy(roll, pitch, yaw);
+  const Eigen::Matrix3d R = robotics::rpyToRotation(roll, pitch, yaw);
   const Eigen::Matrix3d Rx = Eigen::AngleAxisd(roll, Eigen::Vector3d::UnitX()).toRotationMatrix();
   // omega (base frame) = E (roll, pitch, yaw rates): each rate turns about its own axis, seen
   // from the base.

@@ -17,10 +17,10 @@
 // along the world axes and three revolute ones about z, y and x (R = Rz(yaw) Ry(pitch) Rx(roll)),
 // the last carrying the base body. Requested frames are extra fixed segments on their bodies.
 //
-// KDL's coordinates are not the contract's: the base's joints are rates of (x, y, z) and of
-// the Euler angles, where v has the base's linear and angular velocity in the base frame. With
-// qdot_kdl = T(q) v (T the identity but for the base's 6 x 6 block B), the conversions are
-// J v = J_kdl T v, tau = T^T tau_kdl and M = T^T M_kdl T; the helpers below apply them. The
+// KDL's coordinates are not ours (docs/conventions.md): the base's joints are rates of (x, y, z)
+// and of the Euler angles, where v has the base's linear and angular velocity in the base frame.
+// With qdot_kdl = T(q) v (T the identity but for the base's 6 x 6 block B), the conversions are J v
+// = J_kdl T v, tau = T^T tau_kdl and M = T^T M_kdl T; the helpers below apply them. The
 // accelerations differ too: qddot_kdl = T dv/dt + (dT/dt) v, so b(q, v) = RNEA(q, v, 0) is
 // T^T RNEA_kdl(q, T v, (dT/dt) v).
 
@@ -55,27 +55,27 @@ Eigen::Isometry3d toEigen(const KDL::Frame& frame);
 void toKdlPositions(const KdlModel& kdl, const Eigen::VectorXd& q, KDL::JntArray& out);
 
 /// The base block B of T(q): (x, y, z) rates = R v_linear, (roll, pitch, yaw) rates = E^-1
-/// omega, in the contract's order of q. Identity without a free flyer.
+/// omega, in the order of q (docs/conventions.md). Identity without a free flyer.
 Eigen::Matrix<double, 6, 6> baseVelocityMap(const KdlModel& kdl, const Eigen::VectorXd& q);
 
 /// KDL's joint velocities T(q) v.
 void toKdlVelocities(const KdlModel& kdl, const Eigen::Matrix<double, 6, 6>& B,
                      const Eigen::VectorXd& v, KDL::JntArray& out);
 
-/// KDL's joint accelerations (dT/dt) v, those of the contract's dv/dt = 0: zero but for the
+/// KDL's joint accelerations (dT/dt) v, those of dv/dt = 0 in v: zero but for the
 /// base's (x, y, z) and Euler angles.
 void toKdlBiasAccelerations(const KdlModel& kdl, const Eigen::Matrix<double, 6, 6>& B,
                             const Eigen::VectorXd& q, const Eigen::VectorXd& v, KDL::JntArray& out);
 
-/// The first `rows` rows of J_kdl T, in the contract's column order, into J (rows x nv).
+/// The first `rows` rows of J_kdl T, in the column order of v, into J (rows x nv).
 void fromKdlJacobian(const KdlModel& kdl, const Eigen::Matrix<double, 6, 6>& B,
                      const KDL::Jacobian& jac, int rows, Eigen::Ref<Eigen::MatrixXd> J);
 
-/// T^T tau_kdl, in the contract's order.
+/// T^T tau_kdl, in the order of v.
 void fromKdlForces(const KdlModel& kdl, const Eigen::Matrix<double, 6, 6>& B,
                    const KDL::JntArray& tau, Eigen::Ref<Eigen::VectorXd> out);
 
-/// T^T M_kdl T, in the contract's order (M_kdl nj x nj, KDL's order).
+/// T^T M_kdl T, in the order of v (M_kdl nj x nj, KDL's order).
 void fromKdlMassMatrix(const KdlModel& kdl, const Eigen::Matrix<double, 6, 6>& B,
                        const Eigen::MatrixXd& Mkdl, Eigen::Ref<Eigen::MatrixXd> M);
 

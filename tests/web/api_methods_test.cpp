@@ -1,4 +1,4 @@
-// Every method of the contract over HTTP POST /rpc, against a real server.
+// Every method of docs/protocol.md over HTTP POST /rpc, against a real server.
 #include <cmath>
 
 #include "api_server_fixture.hpp"

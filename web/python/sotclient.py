@@ -63,7 +63,7 @@ class Client:
                 out.append(e)
         return out
 
-    # -- The contract's methods ----------------------------------------------------------
+    # -- The methods of docs/protocol.md ----------------------------------------------------------
 
     def info(self):
         return self.call("runtime.info")

@@ -42,6 +42,7 @@ struct EntityInfo {
   std::string doc;
   std::vector<SignalInfo> signals;
   std::vector<CommandInfo> commands;
+  std::vector<std::string> warnings;
 };
 
 /// A named node of the graph owning signals and commands. Components derive from it and declare
@@ -77,6 +78,9 @@ class Entity {
   virtual Params currentParams() const { return params_; }
 
   EntityInfo describe() const;
+  /// What the entity accepted at configuration although it is not as it should be (a robot
+  /// model's unphysical inertias, for one): shown by describe() and printed by the tools.
+  const std::vector<std::string>& warnings() const { return warnings_; }
   /// The upstream text listings, for terminals and logs.
   std::string help() const;
   std::string displaySignals() const;
@@ -104,6 +108,7 @@ class Entity {
 
   void setDescription(std::string type, std::string doc);
   void setPeriodic(bool periodic) { periodic_ = periodic; }
+  void addWarning(std::string text) { warnings_.push_back(std::move(text)); }
   /// Declares that `s` is evaluated at every tick (an input the tick hook reads, for instance).
   void evaluateEachTick(SignalBase& s);
 
@@ -128,6 +133,7 @@ class Entity {
   Params params_;
   std::vector<SignalBase*> signals_;
   std::vector<SignalBase*> tickSignals_;
+  std::vector<std::string> warnings_;
   std::map<std::string, Command> commands_;
 };
 

@@ -7,9 +7,9 @@
 #include "sot/params.hpp"
 #include "sot/value.hpp"
 
-// JSON conversions of the outside contract (values, introspection, graph). Only the forward
-// declarations of nlohmann::json are seen here; the translation units that build JSON include
-// the full header.
+// JSON conversions of the remote API (docs/protocol.md) (values, introspection, graph). Only the
+// forward declarations of nlohmann::json are seen here; the translation units that build JSON
+// include the full header.
 
 namespace sot {
 

@@ -87,7 +87,8 @@ TEST_F(DeviceRuntimeTest, AnExportResumesWhereTheRobotIs) {
 }
 
 TEST_F(DeviceRuntimeTest, ARobotFileGivesTheDimensionTheBaseAndThePosture) {
-  // The contract's skeleton: {"type": "Device", "params": {"robot": "robots/NAME/robot.json"}}.
+  // The descriptor skeleton of docs/deployment.md: {"type": "Device", "params": {"robot":
+  // "robots/NAME/robot.json"}}.
   DeploymentLoader fromSource(factory_, plugins_, DeploymentOptions{SOT_TEST_SOURCE_DIR});
   std::string zeros = "0";
   for (int i = 1; i < 36; ++i) zeros += ", 0";

@@ -31,6 +31,34 @@ class DynamicTest : public ::testing::Test {
   PluginLoader plugins_{factory_};
 };
 
+TEST_F(DynamicTest, PublishedRobotsLoadWithWarningsInDescribeAndAreRefusedWhenStrict) {
+  const std::filesystem::path romeo =
+      std::filesystem::path(SOT_ROBOTS_CORPUS) / "romeo_description/romeo.urdf";
+  Pool pool;
+  Params p;
+  p.set("urdf", romeo.string());
+  p.set("floating_base", true);
+  Entity& e = pool.create(factory_, "Dynamic", "romeo");
+  e.applyParams(p);
+  const EntityInfo info = e.describe();
+  auto warned = [&](const std::string& text) {
+    for (const std::string& w : info.warnings) {
+      if (w.find(text) != std::string::npos) return true;
+    }
+    return false;
+  };
+  EXPECT_TRUE(warned("link \"RElbowYawLink\": inertia breaks the triangle inequality"));
+  EXPECT_TRUE(warned("have no mass and no inertia"));
+  p.set("strict", true);
+  Entity& s = pool.create(factory_, "Dynamic", "strict");
+  try {
+    s.applyParams(p);
+    FAIL() << "a strict Dynamic accepted Romeo";
+  } catch (const Error& err) {
+    EXPECT_NE(std::string(err.what()).find("RElbowYawLink"), std::string::npos) << err.what();
+  }
+}
+
 TEST_F(DynamicTest, OutputsAreTheModelsAndComputeOnlyWhatIsRead) {
   Pool pool;
   Entity& e = pool.create(factory_, "Dynamic", "dyn");

@@ -49,7 +49,7 @@ Vector6d momentumByBodies(const RobotModel& m, const Eigen::VectorXd& q, const E
   Vector6d h = Vector6d::Zero();
   for (std::size_t i = 0; i < m.bodies.size(); ++i) {
     const Inertia& in = m.bodies[i].inertia;
-    bodyComJacobian(m, d, static_cast<int>(i), J);
+    bodyComJacobian(m, d, i, J);
     const Eigen::Vector3d vc = J.topRows<3>() * v;
     const Eigen::Vector3d w = J.bottomRows<3>() * v;
     const Eigen::Matrix3d r = d.bodyPose[i].linear();
@@ -95,8 +95,8 @@ TEST_P(EngineTest, CentroidalMomentumMatchesTheSumOverBodies) {
     engine->centroidalMatrix(A);
     EXPECT_LT((A * v - expected).cwiseAbs().maxCoeff(), 1e-10 * scale);
     engine->comJacobian(Jcom);
-    EXPECT_LT((A.topRows<3>() - m.totalMass * Jcom).cwiseAbs().maxCoeff(),
-              1e-10 * std::max(1.0, m.totalMass));
+    EXPECT_LT((A.topRows<3>() - m.movingMass * Jcom).cwiseAbs().maxCoeff(),
+              1e-10 * std::max(1.0, m.movingMass));
   }
 }
 

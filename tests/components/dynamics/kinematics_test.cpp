@@ -148,11 +148,12 @@ double kineticEnergyFromMotion(const RobotModel& m, const Eigen::VectorXd& q,
 double potentialEnergy(const RobotModel& m, const Eigen::VectorXd& q) {
   KinematicsData d(m);
   forwardKinematics(m, d, q);
-  return 9.81 * m.totalMass * centerOfMass(m, d).z();
+  return 9.81 * m.movingMass * centerOfMass(m, d).z();
 }
 
 TEST_P(CorpusKinematics, ReferenceDynamicsMatchEnergies) {
-  const RobotModel m = loadTestRobot(GetParam());
+  // The physical robot: as published, Romeo's massless fingers leave M singular.
+  const RobotModel m = physicalModel(loadTestRobot(GetParam()));
   unsigned seed = 7;
   KinematicsData d(m);
   ReferenceData ref(m);
@@ -224,7 +225,9 @@ TEST_P(CorpusKinematics, RecursiveDynamicsAgreeWithTheReferenceAndAllocateNothin
 }
 
 TEST_P(CorpusKinematics, ForwardDynamicsInvertsInverseDynamics) {
-  const RobotModel m = loadTestRobot(GetParam());
+  // Forward dynamics simulates the physical robot (Romeo's massless fingers get a mass): so
+  // must inverse dynamics, for one to invert the other.
+  const RobotModel m = physicalModel(loadTestRobot(GetParam()));
   unsigned seed = 13;
   DynamicsData d(m);
   Eigen::VectorXd tau(m.nv), back(m.nv);
@@ -243,6 +246,50 @@ TEST_P(CorpusKinematics, ForwardDynamicsInvertsInverseDynamics) {
 INSTANTIATE_TEST_SUITE_P(Robots, CorpusKinematics, ::testing::ValuesIn(allRobots()),
                          [](const auto& info) { return robotLabel(info.param); });
 GTEST_ALLOW_UNINSTANTIATED_PARAMETERIZED_TEST(CorpusKinematics);
+
+/// A double pendulum hanging from a heavy base welded to the world: two point masses m1, m2 at
+/// the ends of links of lengths l1, l2, turning about y.
+RobotModel twoPointMasses(double m1, double m2, double l1, double l2) {
+  auto mass = [](const char* name, double m, double x) {
+    return std::string("<link name=\"") + name + "\"><inertial><origin xyz=\"" + std::to_string(x) +
+           " 0 0\"/><mass value=\"" + std::to_string(m) +
+           "\"/><inertia ixx=\"0\" iyy=\"0\" izz=\"0\" ixy=\"0\" ixz=\"0\" iyz=\"0\"/>"
+           "</inertial></link>";
+  };
+  auto joint = [](const char* name, const char* parent, const char* child, double x) {
+    return std::string("<joint name=\"") + name + "\" type=\"continuous\"><parent link=\"" +
+           parent + "\"/><child link=\"" + child + "\"/><origin xyz=\"" + std::to_string(x) +
+           " 0 0\"/><axis xyz=\"0 1 0\"/></joint>";
+  };
+  const std::string xml = "<robot name=\"p\">" + mass("base", 50.0, 0.3) + mass("a", m1, l1) +
+                          mass("b", m2, l2) + joint("ja", "base", "a", 0.0) +
+                          joint("jb", "a", "b", l1) + "</robot>";
+  return parseUrdf(xml, "pendulum.urdf");
+}
+
+TEST(CenterOfMass, AFixedBaseCountsTheMovingBodiesOnlyAsPinocchioDoes) {
+  const double m1 = 1.5, m2 = 0.5, l1 = 0.4, l2 = 0.3;
+  const RobotModel m = twoPointMasses(m1, m2, l1, l2);
+  KinematicsData d(m);
+  Eigen::MatrixXd J(3, 2);
+  for (const auto& [a, b] : {std::pair{0.0, 0.0}, {0.7, -1.2}, {-2.0, 0.4}}) {
+    forwardKinematics(m, d, Eigen::Vector2d(a, b));
+    // Turning by a about y takes (x, 0, 0) to (x cos a, 0, -x sin a).
+    const Eigen::Vector3d p1(l1 * std::cos(a), 0, -l1 * std::sin(a));
+    const Eigen::Vector3d p2 = p1 + Eigen::Vector3d(l2 * std::cos(a + b), 0, -l2 * std::sin(a + b));
+    const Eigen::Vector3d expected = (m1 * p1 + m2 * p2) / (m1 + m2);
+    EXPECT_LT((centerOfMass(m, d) - expected).norm(), 1e-12);
+    const Eigen::Vector3d dp1(-l1 * std::sin(a), 0, -l1 * std::cos(a));
+    const Eigen::Vector3d dp2b(-l2 * std::sin(a + b), 0, -l2 * std::cos(a + b));
+    Eigen::MatrixXd expectedJ(3, 2);
+    expectedJ.col(0) = (m1 * dp1 + m2 * (dp1 + dp2b)) / (m1 + m2);
+    expectedJ.col(1) = m2 * dp2b / (m1 + m2);
+    comJacobian(m, d, J);
+    EXPECT_LT((J - expectedJ).norm(), 1e-12);
+  }
+  EXPECT_DOUBLE_EQ(m.movingMass, m1 + m2);
+  EXPECT_DOUBLE_EQ(m.totalMass, 50.0 + m1 + m2);
+}
 
 }  // namespace
 }  // namespace sot::dynamics

@@ -1,5 +1,7 @@
-// A corpus of malformed URDF files (malformed/NN_name.urdf), each refused by loadUrdfFile with a
-// sot::Error whose message holds every fragment malformed/expected.json lists for it. An entry is
+// A corpus of malformed URDF files (malformed/NN_name.urdf), each refused by a strict
+// loadUrdfFile with a sot::Error whose message holds every fragment malformed/expected.json lists
+// for it. Without strict, the files whose only faults are unphysical inertias or massless moving
+// links load, with every fragment in the model's warnings. An entry is
 // either a list of fragments or {"fragments": [...], "known_bug": "why"}; known bugs are skipped
 // with a NOTE so that the corpus documents them without failing the build.
 
@@ -81,8 +83,10 @@ TEST_P(MalformedUrdf, IsRefusedWithEveryExpectedFragment) {
   const std::string path = (kDir / c.file).string();
   ASSERT_TRUE(fs::is_regular_file(path)) << path;
   ASSERT_FALSE(c.fragments.empty()) << c.file << ": an entry needs at least one fragment";
+  ModelOptions strict;
+  strict.strict = true;
   try {
-    loadUrdfFile(path);
+    loadUrdfFile(path, strict);
     FAIL() << c.file << ": accepted";
   } catch (const Error& e) {
     const std::string what = e.what();
@@ -91,6 +95,22 @@ TEST_P(MalformedUrdf, IsRefusedWithEveryExpectedFragment) {
     for (const auto& f : c.fragments) {
       EXPECT_NE(what.find(f), std::string::npos) << "missing \"" << f << "\" in:\n" << what;
     }
+  }
+}
+
+TEST_P(MalformedUrdf, LoadsWithEveryFragmentAsAWarningWhenItLoadsWithoutStrict) {
+  const Case& c = GetParam();
+  if (!c.knownBug.empty()) GTEST_SKIP() << "known bug: " << c.knownBug;
+  RobotModel m;
+  try {
+    m = loadUrdfFile((kDir / c.file).string());
+  } catch (const Error&) {
+    return;  // refused: the test above checks the message
+  }
+  std::string warnings;
+  for (const std::string& w : m.warnings) warnings += w + "\n";
+  for (const auto& f : c.fragments) {
+    EXPECT_NE(warnings.find(f), std::string::npos) << "missing \"" << f << "\" in:\n" << warnings;
   }
 }
 

@@ -1,5 +1,7 @@
 #include <gtest/gtest.h>
 
+#include <Eigen/Eigenvalues>
+
 #include <filesystem>
 #include <fstream>
 #include <limits>
@@ -30,8 +32,14 @@ std::string joint(
 
 std::string robot(const std::string& body) { return "<robot name=\"r\">" + body + "</robot>"; }
 
-/// The message of the error a model raises.
-std::string refusal(const std::string& xml, const ModelOptions& o = {}) {
+ModelOptions strictOptions() {
+  ModelOptions o;
+  o.strict = true;
+  return o;
+}
+
+/// The message of the error a model raises (strict: what only warns otherwise is refused too).
+std::string refusal(const std::string& xml, const ModelOptions& o = strictOptions()) {
   try {
     parseUrdf(xml, "r.urdf", o);
   } catch (const Error& e) {
@@ -50,7 +58,7 @@ TEST(RobotModel, JointsFollowDepthFirstPreOrderWithChildrenByName) {
   EXPECT_EQ(m.jointNames(), (std::vector<std::string>{"a_joint", "c_joint", "b_joint"}));
   EXPECT_EQ(m.nq, 3);
   EXPECT_EQ(m.bodies.size(), 4u);
-  EXPECT_EQ(m.bodies[2].parent, 1);  // lc hangs from la
+  EXPECT_EQ(m.bodies[2].parent, 1u);  // lc hangs from la
 }
 
 TEST(RobotModel, FixedJointsMergeIntoTheParentBodyWithTheParallelAxisRule) {
@@ -144,17 +152,41 @@ TEST(RobotModel, ALinkNamedInfIsNotANumber) {
       parseUrdf(robot(link("inf") + link("nan") + joint("j", "revolute", "inf", "nan")), "r.urdf"));
 }
 
-TEST(RobotModel, EveryProblemIsListedAtOnceAndMasslessBodiesCanBeRegularised) {
+TEST(RobotModel, EveryProblemIsListedAtOnce) {
   const std::string two =
       refusal(robot(link("base", -1) + link("l", -2) + joint("j", "revolute", "base", "l")));
   EXPECT_NE(two.find("link \"base\""), std::string::npos) << two;
   EXPECT_NE(two.find("link \"l\""), std::string::npos) << two;
-  ModelOptions o;
-  o.regularise = 1e-3;
-  const auto m =
-      parseUrdf(robot(link("base") + "<link name=\"l\"/>" + joint("j", "revolute", "base", "l")),
-                "r.urdf", o);
-  EXPECT_DOUBLE_EQ(m.bodies[1].inertia.mass, 1e-3);
+  // Negative numbers are refused even without strict.
+  EXPECT_NE(refusal(robot(link("base", -1)), ModelOptions{}).find("mass must be finite"),
+            std::string::npos);
+}
+
+TEST(RobotModel, MasslessBodiesLoadWithAWarningAndArePhysicalOnlyWhereNeeded) {
+  const auto m = parseUrdf(
+      robot(link("base") + "<link name=\"l\"/>" + joint("j", "revolute", "base", "l")), "r.urdf");
+  ASSERT_EQ(m.warnings.size(), 1u);
+  EXPECT_NE(m.warnings[0].find("link \"l\": it and every link it carries have no mass"),
+            std::string::npos)
+      << m.warnings[0];
+  EXPECT_EQ(m.bodies[1].inertia.mass, 0.0);
+  EXPECT_DOUBLE_EQ(m.bodies[1].physical.mass, ModelOptions{}.regularisingMass);
+  EXPECT_EQ(m.totalMass, 1.0);
+}
+
+TEST(RobotModel, TriangleBreakingInertiasLoadWithAWarningAndAPhysicalTwin) {
+  const std::string l =
+      "<link name=\"l\"><inertial><mass value=\"1\"/><inertia ixx=\"1\" iyy=\"2\" izz=\"5\" "
+      "ixy=\"0\" ixz=\"0\" iyz=\"0\"/></inertial></link>";
+  const auto m = parseUrdf(robot(link("base") + l + joint("j", "revolute", "base", "l")), "r.urdf");
+  ASSERT_EQ(m.warnings.size(), 1u);
+  EXPECT_NE(m.warnings[0].find("link \"l\": inertia breaks the triangle inequality"),
+            std::string::npos);
+  // Raised by the excess 5 - (1 + 2) = 2: moments 3, 4, 5, which a + b >= c again.
+  const Eigen::Vector3d moments =
+      Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(m.bodies[1].physical.rotational).eigenvalues();
+  EXPECT_LT((moments - Eigen::Vector3d(3, 4, 5)).norm(), 1e-12);
+  EXPECT_EQ(m.bodies[1].inertia.rotational(2, 2), 5.0);
 }
 
 std::string readText(const std::filesystem::path& p) {
@@ -190,10 +222,8 @@ TEST(RobotModel, EveryRobotOfTheCorpusLoads) {
     const auto [joints, mass] = countFromText(readText(entry.path()));
     ModelOptions o;
     o.floatingBase = true;
-    o.regularise = 1e-6;  // some corpus models carry massless sensor links on joints
-    // Two published models break the triangle inequality: the TALOS gripper motors by 2.6 %,
-    // Romeo's right shoulder and elbow yaw links by a factor of 4 to 5 (see the next test).
-    o.triangleTolerance = 10.0;
+    // Published as they are: some break the triangle inequality, some carry massless links on
+    // joints; they load with warnings (see the next test).
     const RobotModel m = loadUrdfFile(entry.path().string(), o);
     EXPECT_EQ(m.nq, joints + 6);
     EXPECT_EQ(static_cast<int>(m.jointNames().size()), joints);
@@ -205,23 +235,30 @@ TEST(RobotModel, EveryRobotOfTheCorpusLoads) {
   EXPECT_GE(loaded, 7);
 }
 
-TEST(RobotModel, ThePublishedModelsWithImpossibleInertiasAreRefusedByDefault) {
+TEST(RobotModel, ThePublishedModelsWithImpossibleInertiasLoadWithWarningsUnlessStrict) {
   const std::filesystem::path corpus = SOT_ROBOTS_CORPUS;
   if (!std::filesystem::exists(corpus)) GTEST_SKIP() << "no robots corpus beside the project";
-  ModelOptions o;
-  o.regularise = 1e-6;
+  const std::string romeo = (corpus / "romeo_description/romeo.urdf").string();
+  const RobotModel m = loadUrdfFile(romeo);
+  auto warned = [&](const std::string& text) {
+    for (const std::string& w : m.warnings) {
+      if (w.find(text) != std::string::npos) return true;
+    }
+    return false;
+  };
+  EXPECT_TRUE(warned("link \"RElbowYawLink\": inertia breaks the triangle inequality"));
+  EXPECT_TRUE(warned("link \"RShoulderYawLink\""));
   try {
-    loadUrdfFile((corpus / "romeo_description/romeo.urdf").string(), o);
-    FAIL() << "accepted";
+    loadUrdfFile(romeo, strictOptions());
+    FAIL() << "accepted under strict";
   } catch (const Error& e) {
     const std::string what = e.what();
     EXPECT_NE(what.find("link \"RElbowYawLink\": inertia breaks the triangle inequality"),
               std::string::npos)
         << what;
-    EXPECT_NE(what.find("link \"RShoulderYawLink\""), std::string::npos) << what;
   }
-  o.triangleTolerance = 0.05;
-  EXPECT_NO_THROW(loadUrdfFile((corpus / "talos_data/talos_reduced.urdf").string(), o));
+  const RobotModel talos = loadUrdfFile((corpus / "talos_data/talos_reduced.urdf").string());
+  EXPECT_FALSE(talos.warnings.empty());
 }
 
 }  // namespace

@@ -139,7 +139,7 @@ TEST_P(ShippedRobot, LoadsStrictlyWithTheDocumentedJointsAndMass) {
   EXPECT_NEAR(m.totalMass, mass, 0.01 * mass);
   // Every moving body has a mass and an inertia that a solid can have, strictly.
   for (const Body& b : m.bodies) {
-    if (b.joint < 0 || m.joints[static_cast<std::size_t>(b.joint)].type == JointType::FreeFlyer) {
+    if (b.joint == kNone || m.joints[b.joint].type == JointType::FreeFlyer) {
       continue;
     }
     EXPECT_GT(b.inertia.mass, 0.0) << b.name;
@@ -316,8 +316,8 @@ TEST_P(ShippedHumanoid, LeftAndRightAreMirrorImages) {
         << b.name;
     EXPECT_LT((t->placement.translation() - kMirror * b.placement.translation()).norm(), 1e-12)
         << b.name;
-    const Joint& jl = m.joints[static_cast<std::size_t>(b.joint)];
-    const Joint& jr = m.joints[static_cast<std::size_t>(t->joint)];
+    const Joint& jl = m.joints[b.joint];
+    const Joint& jr = m.joints[t->joint];
     // The mirror of a rotation about a is a rotation about -M a: written with the same axis,
     // the limits are negated and swapped.
     const Eigen::Vector3d mirrored = -(kMirror * jl.axis);

@@ -2,6 +2,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <engine.hpp>
 #include <filesystem>
 #include <iostream>
@@ -60,19 +61,21 @@ class SimbodyTwin : public ::testing::TestWithParam<TestRobot> {
     const robots::PhysicalCopy copy =
         robots::physicalCopy(robot.path, std::filesystem::temp_directory_path().string(), tag);
     if (!copy.links.empty()) {
-      // Simbody refuses the published file up front, naming every link at fault.
-      const auto published = std::make_shared<const RobotModel>(robots::loadTestRobot(robot));
-      try {
-        makeSimbodyEngine(published, robot.path);
-        ADD_FAILURE() << "Simbody accepted non-physical inertias";
-      } catch (const Error& e) {
-        for (const auto& link : copy.links) {
-          EXPECT_NE(std::string(e.what()).find("\"" + link + "\""), std::string::npos) << link;
-        }
+      // The published file loads with a warning per link at fault, and Simbody takes it with
+      // those inertias made physical; the comparison runs on the independent physical copy.
+      const RobotModel published = robots::loadTestRobot(robot);
+      for (const auto& link : copy.links) {
+        const bool warned =
+            std::any_of(published.warnings.begin(), published.warnings.end(),
+                        [&](const std::string& w) { return w.find("\"" + link + "\"") == 5; });
+        EXPECT_TRUE(warned) << link;
       }
+      EXPECT_NO_THROW(makeSimbodyEngine(std::make_shared<const RobotModel>(published), robot.path));
       robot.path = copy_ = copy.path;
     }
-    model_ = std::make_shared<const RobotModel>(robots::loadTestRobot(robot));
+    // Simbody's bodies carry the physical inertias (massless moving links get the regularising
+    // mass): the native engine runs on the same physical robot.
+    model_ = std::make_shared<const RobotModel>(physicalModel(robots::loadTestRobot(robot)));
     native_ = makeNativeEngine(model_);
     simbody_ = makeSimbodyEngine(model_, robot.path);
   }

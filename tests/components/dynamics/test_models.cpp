@@ -44,10 +44,8 @@ std::string robotLabel(const TestRobot& robot) { return robot.label; }
 RobotModel loadTestRobot(const TestRobot& robot) {
   ModelOptions o;
   o.floatingBase = robot.floatingBase;
-  if (!robot.shipped) {
-    o.regularise = 1e-6;
-    o.triangleTolerance = 10.0;
-  }
+  // Published models load with warnings; forward dynamics gives their massless links 1e-6 kg.
+  if (!robot.shipped) o.regularisingMass = 1e-6;
   return loadUrdfFile(robot.path, o);
 }
 
@@ -75,7 +73,7 @@ Eigen::VectorXd randomVelocity(const RobotModel& m, unsigned& seed) {
 Eigen::VectorXd integrate(const RobotModel& m, const Eigen::VectorXd& q, const Eigen::VectorXd& v) {
   Eigen::VectorXd out = q + v;
   if (!m.floatingBase) return out;
-  const Eigen::Matrix3d r = rotationFromRpy(q(3), q(4), q(5));
+  const Eigen::Matrix3d r = robotics::rpyToRotation(q(3), q(4), q(5));
   out.head<3>() = q.head<3>() + r * v.head<3>();
   const Eigen::Vector3d w = v.segment<3>(3);
   const Eigen::Matrix3d r2 =

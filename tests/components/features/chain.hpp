@@ -8,8 +8,8 @@
 // A random serial chain written for the tests, independent of the dynamics component: world
 // poses of its links, their body Jacobians (6 x nv, rows [linear; angular], in the link's own
 // frame, as the Dynamic entity's JNAME) and a centre of mass, with an optional free flyer that
-// follows the contract's conventions (q = (x, y, z, roll, pitch, yaw, joints...), v with the
-// base twist in the base frame).
+// follows the conventions of docs/conventions.md (q = (x, y, z, roll, pitch, yaw, joints...), v
+// with the base twist in the base frame).
 
 namespace sot::features::test {
 

@@ -1,30 +1,26 @@
-#include "robot_model.hpp"
-
 #include <urdf_parser/urdf_parser.h>
+
 #include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <limits>
 #include <regex>
+#include <robotics/format.hpp>
+#include <robotics/robot_model.hpp>
 #include <sot/error.hpp>
 #include <sstream>
 
-namespace sot::dynamics {
+namespace sot::robotics {
 
 namespace {
 
 constexpr double kMax = std::numeric_limits<double>::max();
 
-std::string num(double v) {
-  std::ostringstream s;
-  s.precision(17);
-  s << v;
-  return s.str();
-}
+std::string num(double v) { return formatNumber(v); }
 
-Eigen::Isometry3d toEigen(const urdf::Pose& p) {
-  Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
+Pose toEigen(const urdf::Pose& p) {
+  Pose t = Pose::Identity();
   t.linear() = Eigen::Quaterniond(p.rotation.w, p.rotation.x, p.rotation.y, p.rotation.z)
                    .normalized()
                    .toRotationMatrix();
@@ -63,8 +59,10 @@ class Checker {
         " (principal moments " + num(m(0)) + ", " + num(m(1)) + ", " + num(m(2)) + ")";
     if (m(0) < -tol) {
       issue(who + "inertia is not positive semi-definite" + moments);
-    } else if (m(2) > (m(0) + m(1)) * (1 + options_.triangleTolerance) + tol) {
-      issue(who + "inertia breaks the triangle inequality" + moments);
+    } else if (m(2) > m(0) + m(1) + tol) {
+      // Published models break it (TALOS, Romeo, iCub...): loaded with a warning unless strict.
+      warn(who + "inertia breaks the triangle inequality" + moments +
+           "; an engine that needs physical inertias raises the smaller moments");
     }
   }
 
@@ -86,7 +84,13 @@ class Checker {
   }
 
   void issue(std::string text) { issues_.push_back(std::move(text)); }
+  /// What loads with a warning, and is refused under `strict`.
+  void warn(std::string text) {
+    (options_.strict ? issues_ : warnings_)
+        .push_back(std::move(text) + (options_.strict ? " (strict)" : ""));
+  }
   const std::vector<std::string>& issues() const { return issues_; }
+  const std::vector<std::string>& warnings() const { return warnings_; }
 
  private:
   void limits(const urdf::Joint& j, const std::string& who) {
@@ -106,13 +110,14 @@ class Checker {
 
   const ModelOptions& options_;
   std::vector<std::string> issues_;
+  std::vector<std::string> warnings_;
 };
 
 Inertia inertiaOf(const urdf::Link& l) {
   Inertia out;
   if (!l.inertial) return out;
   const urdf::Inertial& in = *l.inertial;
-  const Eigen::Isometry3d frame = toEigen(in.origin);
+  const Pose frame = toEigen(in.origin);
   Eigen::Matrix3d i;
   i << in.ixx, in.ixy, in.ixz, in.ixy, in.iyy, in.iyz, in.ixz, in.iyz, in.izz;
   out.mass = in.mass;
@@ -139,36 +144,35 @@ class Builder {
       j.upper = kMax;
       j.velocity = kMax;
       b.joint = 0;
+      b.motion = JointFreeFlyer{};
       m_.joints.push_back(j);
       m_.nq = 6;
     }
     m_.bodies.push_back(b);
-    visit(link, 0, Eigen::Isometry3d::Identity());
+    visit(link, 0, Pose::Identity());
   }
 
  private:
-  void visit(const urdf::Link& link, int body, const Eigen::Isometry3d& inBody) {
-    m_.frames.push_back({link.name, Frame::Kind::Link, body, inBody});
-    m_.bodies[static_cast<std::size_t>(body)].inertia =
-        m_.bodies[static_cast<std::size_t>(body)].inertia.merged(
-            inertiaOf(link).transformed(inBody));
+  void visit(const urdf::Link& link, BodyIndex body, const Pose& inBody) {
+    const Inertia own = inertiaOf(link);
+    m_.frames.push_back({link.name, Frame::Kind::Link, body, inBody, own});
+    m_.bodies[body].inertia = m_.bodies[body].inertia.merged(own.transformed(inBody));
     std::vector<urdf::JointSharedPtr> children = link.child_joints;
     std::sort(children.begin(), children.end(),
               [](const auto& a, const auto& b) { return a->name < b->name; });
     for (const auto& j : children) child(*j, link, body, inBody);
   }
 
-  void child(const urdf::Joint& j, const urdf::Link& link, int body,
-             const Eigen::Isometry3d& inBody) {
+  void child(const urdf::Joint& j, const urdf::Link& link, BodyIndex body, const Pose& inBody) {
     urdf::LinkConstSharedPtr next;
     for (const auto& c : link.child_links) {
       if (c->name == j.child_link_name) next = c;
     }
     if (!next) return;
-    const Eigen::Isometry3d origin = inBody * toEigen(j.parent_to_joint_origin_transform);
+    const Pose origin = inBody * toEigen(j.parent_to_joint_origin_transform);
     if (j.type == urdf::Joint::FIXED || j.type == urdf::Joint::PLANAR ||
         j.type == urdf::Joint::FLOATING) {
-      m_.frames.push_back({j.name, Frame::Kind::Joint, body, origin});
+      m_.frames.push_back({j.name, Frame::Kind::Joint, body, origin, {}});
       visit(*next, body, origin);
       return;
     }
@@ -176,15 +180,22 @@ class Builder {
     b.name = next->name;
     b.parent = body;
     b.placement = origin;
-    b.joint = static_cast<int>(m_.joints.size());
-    m_.joints.push_back(movingJoint(j, static_cast<int>(m_.bodies.size())));
+    b.joint = m_.joints.size();
+    const BodyIndex index = m_.bodies.size();
+    m_.joints.push_back(movingJoint(j, index));
+    const Joint& joint = m_.joints.back();
+    b.idx = joint.q;
+    if (joint.type == JointType::Prismatic) {
+      b.motion = JointPrismatic{joint.axis};
+    } else {
+      b.motion = JointRevolute{joint.axis};
+    }
     m_.bodies.push_back(b);
-    const int index = static_cast<int>(m_.bodies.size()) - 1;
-    m_.frames.push_back({j.name, Frame::Kind::Joint, index, Eigen::Isometry3d::Identity()});
-    visit(*next, index, Eigen::Isometry3d::Identity());
+    m_.frames.push_back({j.name, Frame::Kind::Joint, index, Pose::Identity(), {}});
+    visit(*next, index, Pose::Identity());
   }
 
-  Joint movingJoint(const urdf::Joint& u, int body) {
+  Joint movingJoint(const urdf::Joint& u, BodyIndex body) {
     Joint j;
     j.name = u.name;
     j.body = body;
@@ -200,6 +211,10 @@ class Builder {
     j.velocity = u.limits ? u.limits->velocity : kMax;
     j.effort = u.limits ? u.limits->effort : kMax;
     if (u.mimic) j.mimics = u.mimic->joint_name;
+    if (u.dynamics) {
+      j.damping = u.dynamics->damping;
+      j.friction = u.dynamics->friction;
+    }
     return j;
   }
 
@@ -208,30 +223,29 @@ class Builder {
 };
 
 /// A joint that moves only bodies with neither mass nor inertia makes the mass matrix singular.
+/// A joint that moves only bodies with neither mass nor inertia makes the mass matrix singular:
+/// loaded with a warning (refused under `strict`); `physical` gives such bodies a small mass.
 void checkMassless(RobotModel& m, const ModelOptions& options, Checker& check) {
   std::vector<Inertia> subtree(m.bodies.size());
   for (std::size_t i = m.bodies.size(); i-- > 0;) {
     subtree[i] = subtree[i].merged(m.bodies[i].inertia);
-    const int p = m.bodies[i].parent;
-    if (p >= 0) {
-      auto& parent = subtree[static_cast<std::size_t>(p)];
-      parent = parent.merged(subtree[i].transformed(m.bodies[i].placement));
-    }
+    const BodyIndex p = m.bodies[i].parent;
+    if (p != kNone) subtree[p] = subtree[p].merged(subtree[i].transformed(m.bodies[i].placement));
   }
   for (std::size_t i = 0; i < m.bodies.size(); ++i) {
     Body& b = m.bodies[i];
-    if (b.joint < 0 || subtree[i].mass > 0) continue;
+    std::string change;
+    b.physical = physicalInertia(b.inertia, &change);
+    if (b.joint == kNone || subtree[i].mass > 0) continue;
     // Without mass, a sliding joint moves nothing; a turning one may still turn an inertia.
-    const bool prismatic = m.joints[static_cast<std::size_t>(b.joint)].type == JointType::Prismatic;
-    if (!prismatic && subtree[i].rotational.norm() > 0) continue;
-    if (options.regularise > 0) {
-      b.inertia.mass = options.regularise;
-      b.inertia.rotational = Eigen::Matrix3d::Identity() * options.regularise * 1e-4;
-    } else {
-      check.issue("link \"" + b.name + "\": it and every link it carries have no mass and no " +
-                  "inertia, so joint \"" + m.joints[static_cast<std::size_t>(b.joint)].name +
-                  "\" makes the mass matrix singular (give it an <inertial>, or regularise)");
-    }
+    const Joint& j = m.joints[b.joint];
+    if (j.type != JointType::Prismatic && subtree[i].rotational.norm() > 0) continue;
+    const double mass = options.regularisingMass;
+    b.physical.mass = mass;
+    b.physical.rotational = Matrix3::Identity() * mass * 1e-4;
+    check.warn("link \"" + b.name + "\": it and every link it carries have no mass and no " +
+               "inertia, so joint \"" + j.name + "\" makes the mass matrix singular; " +
+               "forward dynamics and simulation give it " + num(mass) + " kg");
   }
 }
 
@@ -250,7 +264,11 @@ void fillLimits(RobotModel& m) {
     m.upperTl.segment(j.q, j.nq).setConstant(effort);
   }
   m.totalMass = 0;
-  for (const Body& b : m.bodies) m.totalMass += b.inertia.mass;
+  m.movingMass = 0;
+  for (std::size_t b = 0; b < m.bodies.size(); ++b) {
+    m.totalMass += m.bodies[b].inertia.mass;
+    if (m.moves(b)) m.movingMass += m.bodies[b].inertia.mass;
+  }
 }
 
 }  // namespace
@@ -284,8 +302,34 @@ Inertia Inertia::merged(const Inertia& o) const {
   return out;
 }
 
-Inertia Inertia::transformed(const Eigen::Isometry3d& pose) const {
+Inertia Inertia::transformed(const Pose& pose) const {
   return {mass, pose * com, pose.linear() * rotational * pose.linear().transpose()};
+}
+
+Inertia physicalInertia(const Inertia& in, std::string* change) {
+  const Eigen::SelfAdjointEigenSolver<Matrix3> eig(in.rotational);
+  Vector3 m = eig.eigenvalues();  // increasing
+  const double excess = m(2) - m(0) - m(1);
+  if (excess <= 1e-12 * m.cwiseAbs().sum()) return in;
+  // Raising both smaller moments by the excess keeps their difference and restores c = a + b
+  // with a margin of the excess.
+  m(0) += excess;
+  m(1) += excess;
+  Inertia out = in;
+  out.rotational = eig.eigenvectors() * m.asDiagonal() * eig.eigenvectors().transpose();
+  if (change != nullptr) {
+    *change = "principal moments raised to " + num(m(0)) + ", " + num(m(1)) + ", " + num(m(2));
+  }
+  return out;
+}
+
+RobotModel physicalModel(const RobotModel& model) {
+  RobotModel out = model;
+  for (Body& b : out.bodies) b.inertia = b.physical;
+  for (Frame& f : out.frames) f.inertia = physicalInertia(f.inertia);
+  out.warnings.clear();
+  fillLimits(out);
+  return out;
 }
 
 std::vector<std::string> RobotModel::jointNames() const {
@@ -372,6 +416,7 @@ RobotModel parseUrdf(const std::string& xml, const std::string& label,
     for (const auto& i : check.issues()) text += "\n  " + i;
     throw Error(ErrorCode::InvalidArgument, text);
   }
+  m.warnings = check.warnings();
   fillLimits(m);
   return m;
 }
@@ -388,4 +433,4 @@ RobotModel loadUrdfFile(const std::string& path, const ModelOptions& options) {
   return parseUrdf(readUrdfFile(path), path, options);
 }
 
-}  // namespace sot::dynamics
+}  // namespace sot::robotics
