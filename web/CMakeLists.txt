@@ -3,10 +3,13 @@ add_library(sot_api STATIC api/dispatcher.cpp api/methods.cpp api/subscriptions.
 target_link_libraries(sot_api PUBLIC sot_framework PRIVATE nlohmann_json::nlohmann_json sot_warnings)
 target_include_directories(sot_api PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/api)
 
-# The API server over websocketpp: server.cpp is the only unit that includes it.
-add_library(sot_server STATIC server/server.cpp server/http_rules.cpp)
+# The API server. server.cpp is the only unit that includes websocketpp: the endpoint and its
+# handlers. The rules it applies are free of it: the request checks (http_rules), the routing
+# (http_router), the static files, the streaming, and the JSON bodies, the only nlohmann unit.
+add_library(sot_server STATIC server/server.cpp server/http_rules.cpp server/http_router.cpp
+                              server/static_files.cpp server/streaming.cpp server/json_bodies.cpp)
 target_link_libraries(sot_server PUBLIC sot_api PRIVATE websocketpp::websocketpp Boost::headers
-                      Threads::Threads sot_warnings)
+                      nlohmann_json::nlohmann_json Threads::Threads sot_warnings)
 target_include_directories(sot_server PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/server)
 
 # The `sot` command line: loads deployments, runs them, checks them, draws their graph.

@@ -12,6 +12,9 @@ target_compile_definitions(api_server_test PRIVATE SOT_TEST_SOURCE_DIR="${PROJEC
 add_dependencies(api_server_test sot_tutorial sot_operators)
 
 sot_add_test(http_rules_test SOURCES http_rules_test.cpp LINK sot_server)
+# The server's parts that need no socket: routing, static files, streaming, JSON bodies.
+sot_add_test(http_server_parts_test SOURCES http_router_test.cpp static_files_test.cpp
+             streaming_test.cpp json_bodies_test.cpp LINK sot_server nlohmann_json::nlohmann_json)
 
 sot_add_test(cli_call_test SOURCES cli_call_test.cpp process.cpp LINK Boost::headers
              nlohmann_json::nlohmann_json)

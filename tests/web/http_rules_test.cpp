@@ -85,5 +85,16 @@ TEST(HttpRules, TheWriteBudgetRefillsAtItsRate) {
   EXPECT_FALSE(b.take(t0 + 10'000'000'000)) << "never more than the burst";
 }
 
+TEST(HttpRules, HttpClientsHaveABudgetEachByAddress) {
+  HttpBudgets budgets(1.0, 2.0);
+  const std::int64_t t0 = 1'000'000'000;
+  EXPECT_TRUE(budgets.take("10.0.0.1", t0));
+  EXPECT_TRUE(budgets.take("10.0.0.1", t0));
+  EXPECT_FALSE(budgets.take("10.0.0.1", t0)) << "burst of 2 used";
+  EXPECT_TRUE(budgets.take("10.0.0.2", t0)) << "another address has its own";
+  EXPECT_TRUE(budgets.take("10.0.0.1", t0 + 1'000'000'000)) << "one token after a second";
+  EXPECT_FALSE(budgets.take("10.0.0.1", t0 + 1'000'000'000));
+}
+
 }  // namespace
 }  // namespace sot::web

@@ -152,4 +152,10 @@ bool WriteBudget::take(std::int64_t nowNs) {
   return true;
 }
 
+bool HttpBudgets::take(const std::string& remote, std::int64_t nowNs) {
+  const std::lock_guard<std::mutex> lock(mutex_);
+  if (budgets_.size() > 4096) budgets_.clear();  // bounded: forgetting resets to a full burst
+  return budgets_.try_emplace(remote, rate_, burst_).first->second.take(nowNs);
+}
+
 }  // namespace sot::web

@@ -1,13 +1,15 @@
 #pragma once
 
 #include <cstdint>
+#include <map>
+#include <mutex>
 #include <optional>
 #include <string>
 #include <vector>
 
 // The server's checks on what a client sends, kept apart from the transport so that they are
 // tested directly: which Host and Origin headers are the server's own, the token of a request,
-// and which file of the dashboard a path names.
+// which file of the dashboard a path names, and how fast a client may write.
 
 namespace sot::web {
 
@@ -56,6 +58,19 @@ class WriteBudget {
  private:
   double rate_, burst_, tokens_;
   std::int64_t lastNs_ = 0;
+};
+
+/// The write budgets of HTTP clients, one per remote address (a WebSocket client has its own);
+/// called from the call thread.
+class HttpBudgets {
+ public:
+  HttpBudgets(double rate, double burst) : rate_(rate), burst_(burst) {}
+  bool take(const std::string& remote, std::int64_t nowNs);
+
+ private:
+  double rate_, burst_;
+  std::mutex mutex_;
+  std::map<std::string, WriteBudget> budgets_;
 };
 
 }  // namespace sot::web
