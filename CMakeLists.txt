@@ -15,12 +15,8 @@ option(SOT_BUILD_TESTS "Build the test suite and benchmarks" ON)
 
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/framework/cmake)
 include(SotDependencies)
+include(SotLayout)
 include(SotPlugin)
-
-# Every shared module lands here; the framework searches it by default.
-set(SOT_PLUGIN_OUTPUT_DIR ${CMAKE_BINARY_DIR}/plugins)
-set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
-set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
 
 add_library(sot_warnings INTERFACE)
 target_compile_options(sot_warnings INTERFACE -Wall -Wextra -Wpedantic
@@ -29,6 +25,11 @@ target_compile_options(sot_warnings INTERFACE -Wall -Wextra -Wpedantic
 add_subdirectory(framework)
 add_subdirectory(components)
 add_subdirectory(web)
+
+# The robots and deployments are data: linked into the build tree's data folder, installed
+# into the prefix's.
+sot_add_data(robots ${CMAKE_CURRENT_SOURCE_DIR}/robots EXCLUDE tools)
+sot_add_data(deploy ${CMAKE_CURRENT_SOURCE_DIR}/deploy)
 
 if(SOT_BUILD_TESTS)
   enable_testing()

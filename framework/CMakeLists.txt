@@ -14,6 +14,7 @@ add_library(sot_framework SHARED
   src/json.cpp
   src/json_document.cpp
   src/log.cpp
+  src/paths.cpp
   src/plugin.cpp
   src/plugin_loader.cpp
   src/pool.cpp
@@ -44,6 +45,10 @@ target_link_libraries(sot_framework PUBLIC Eigen3::Eigen nlohmann_json::nlohmann
                                     PRIVATE sot_warnings)
 # Calls inside the library need not go through the PLT: the tick path is made of them.
 target_compile_options(sot_framework PRIVATE -fno-semantic-interposition)
-target_compile_definitions(sot_framework PRIVATE SOT_DEFAULT_PLUGIN_DIR="${SOT_PLUGIN_OUTPUT_DIR}"
-                                                 SOT_PROJECT_ROOT="${PROJECT_SOURCE_DIR}")
+# Relative to libsot's folder, never absolute (SotLayout.cmake).
+target_compile_definitions(sot_framework PRIVATE SOT_PLUGIN_SUBDIR="${SOT_PLUGIN_SUBDIR}"
+                                                 SOT_DATA_SUBDIR="${SOT_DATA_SUBDIR}")
 target_include_directories(sot_framework PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src/deployment)
+
+install(TARGETS sot_framework LIBRARY DESTINATION ${SOT_INSTALL_LIBDIR})
+sot_add_data(schema ${CMAKE_CURRENT_SOURCE_DIR}/schema)

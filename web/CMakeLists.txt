@@ -15,6 +15,21 @@ add_executable(sot cli/main.cpp cli/options.cpp cli/run.cpp cli/serve.cpp cli/ca
 target_link_libraries(sot PRIVATE sot_framework sot_server Boost::headers sot_warnings)
 # The plugins a deployment names are built with it.
 add_dependencies(sot sot_tutorial sot_dynamics sot_features sot_tasks sot_device sot_operators sot_solver)
-target_compile_definitions(sot PRIVATE SOT_VERSION="${PROJECT_VERSION}"
-                                      SOT_WEB_DIR="${CMAKE_CURRENT_SOURCE_DIR}/dashboard")
+target_compile_definitions(sot PRIVATE SOT_VERSION="${PROJECT_VERSION}")
+sot_install_rpath(sot ${SOT_BIN_TO_LIB})
+install(TARGETS sot RUNTIME DESTINATION ${SOT_INSTALL_BINDIR})
+
+# The dashboard, served by `sot run` from share/sot/dashboard/, with the packages its page
+# imports at run time (package.json's dependencies; the devDependencies only run its tests).
+sot_add_data(dashboard ${CMAKE_CURRENT_SOURCE_DIR}/dashboard
+             EXCLUDE node_modules package.json package-lock.json)
+file(READ dashboard/package.json manifest)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS dashboard/package.json)
+string(JSON count LENGTH "${manifest}" dependencies)
+math(EXPR last "${count} - 1")
+foreach(i RANGE ${last})
+  string(JSON package MEMBER "${manifest}" dependencies ${i})
+  install(DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/dashboard/node_modules/${package}
+          DESTINATION ${SOT_INSTALL_DATADIR}/dashboard/node_modules)
+endforeach()
 

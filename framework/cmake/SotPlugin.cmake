@@ -3,7 +3,8 @@
 # Builds plugin NAME twice from one set of objects:
 #   sot_NAME_static  a static library for tests, registered with
 #                    sot::registerPlugin(factory, "NAME", &sot_plugin_register_NAME)
-#   sot_NAME         the shared module plugins/sot_NAME.so, found by the plugin loader.
+#   sot_NAME         the shared module lib/sot/plugins/sot_NAME.so, found by the plugin
+#                    loader beside libsot, in the build tree and once installed.
 # The sources must contain `SOT_PLUGIN(NAME) { registry.add<...>(...); }`.
 function(sot_add_plugin NAME)
   cmake_parse_arguments(ARG "" "" "SOURCES;LINK" ${ARGN})
@@ -22,4 +23,6 @@ function(sot_add_plugin NAME)
                                             sot_framework ${ARG_LINK})
   set_target_properties(sot_${NAME} PROPERTIES PREFIX "" LIBRARY_OUTPUT_DIRECTORY
                                                           ${SOT_PLUGIN_OUTPUT_DIR})
+  sot_install_rpath(sot_${NAME} ${SOT_PLUGIN_TO_LIB})
+  install(TARGETS sot_${NAME} LIBRARY DESTINATION ${SOT_INSTALL_PLUGINDIR})
 endfunction()

@@ -12,10 +12,6 @@
 #include "sot/error.hpp"
 #include "sot/plugin.hpp"
 
-#ifndef SOT_DEFAULT_PLUGIN_DIR
-#define SOT_DEFAULT_PLUGIN_DIR ""
-#endif
-
 namespace sot {
 
 namespace {
@@ -66,8 +62,6 @@ class Handle {
 };
 
 }  // namespace
-
-const char* defaultPluginDir() { return SOT_DEFAULT_PLUGIN_DIR; }
 
 PluginLoader::PluginLoader(Factory& factory) : factory_(factory) {
   path_ = splitPath(std::getenv("SOT_PLUGIN_PATH"));

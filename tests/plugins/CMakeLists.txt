@@ -44,6 +44,8 @@ target_compile_definitions(plugin_loader_test PRIVATE
   SOT_TEST_BROKEN_DIR="${broken_dir}"
   SOT_TEST_SHADOW_DIR="${shadow_dir}"
   SOT_TEST_PLUGIN_DIR="${SOT_PLUGIN_OUTPUT_DIR}"
+  SOT_TEST_LIB_DIR="${CMAKE_LIBRARY_OUTPUT_DIRECTORY}"
+  SOT_TEST_DATA_DIR="${SOT_DATA_OUTPUT_DIR}"
   SOT_TEST_TUTORIAL="$<TARGET_FILE:sot_tutorial>"
   SOT_TEST_NOT_A_LIBRARY="${not_a_library}"
   SOT_TEST_NO_ENTRY="$<TARGET_FILE:plugin_test_no_entry>"

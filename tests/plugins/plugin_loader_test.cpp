@@ -4,6 +4,7 @@
 #include <optional>
 #include <sot/error.hpp>
 #include <sot/factory.hpp>
+#include <sot/paths.hpp>
 #include <sot/plugin.hpp>
 #include <sot/plugin_loader.hpp>
 #include <string>
@@ -219,6 +220,13 @@ TEST_F(PluginLoaderTest, DefaultPluginDirIsTheBuildTreePluginFolder) {
   EXPECT_EQ(loader_.find("tutorial"), SOT_TEST_TUTORIAL);
   EXPECT_EQ(loader_.find("no_entry"), "");
   expectTutorialLoads();
+}
+
+TEST(InstallLayoutTest, FoldersAreFoundBesideTheMappedLibsot) {
+  // The build tree is laid out as an install prefix: lib/, lib/sot/plugins/, share/sot/.
+  EXPECT_EQ(sot::frameworkLibraryDir(), SOT_TEST_LIB_DIR);
+  EXPECT_EQ(sot::defaultPluginDir(), std::string(SOT_TEST_LIB_DIR "/sot/plugins"));
+  EXPECT_EQ(sot::dataDir(), SOT_TEST_DATA_DIR);
 }
 
 TEST_F(PluginLoaderTest, EnvironmentPathIsSearchedBeforeTheDefaultFolder) {

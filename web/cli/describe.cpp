@@ -12,7 +12,8 @@ namespace {
 const char* const kTypesHelp = R"(usage: sot types [--plugin NAME[,NAME...]] [--json]
 
 Lists the entity types that plugins register, with their plugin and documentation. Loads the
-named plugins, or every plugin on the search path ($SOT_PLUGIN_PATH, then the build's folder).
+named plugins, or every plugin on the search path ($SOT_PLUGIN_PATH, then lib/sot/plugins/
+beside libsot).
 --json prints what the API's factory.list returns: [{type, plugin, doc, params}], params as a
 JSON Schema.
 )";

@@ -35,8 +35,10 @@ exit codes:
   64  the command line is wrong
 
 environment:
-  SOT_PLUGIN_PATH    colon-separated folders searched for plugins before the built-in one
+  SOT_PLUGIN_PATH    colon-separated folders searched for plugins before lib/sot/plugins/
+                     beside libsot
   SOT_PROJECT_ROOT   where relative paths resolve when not found beside the descriptor
+                     (default: share/sot/ beside libsot's lib/, holding robots/ and deploy/)
   SOT_TOKEN          the token `sot call` sends when --token is not given
   SOT_URL            the server `sot call` calls when --url is not given
 )";

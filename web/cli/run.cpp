@@ -30,8 +30,8 @@ the JSON lines below. The API server (docs/protocol.md) and the dashboard listen
 given, a random one) and `listening: http://HOST:PORT/` once ready. Writes need the token; bound
 to an address other than loopback, every call needs it. Browsers are refused unless the page
 comes from the server itself or from an origin listed by --allow-origin (comma-separated, e.g.
-https://proxy.example). --static serves the dashboard from another folder; --no-server runs the
-loop alone.
+https://proxy.example). The dashboard comes from share/sot/dashboard/ beside libsot's lib/;
+--static serves it from another folder. --no-server runs the loop alone.
 
 Batch (--ticks N): no wall clock; computes ticks 0 to N-1 as fast as possible and prints, after
 each, one JSON line

@@ -7,6 +7,7 @@
 #include <random>
 #include <server.hpp>
 #include <sot/live_deployment.hpp>
+#include <sot/paths.hpp>
 #include <sot/runtime.hpp>
 
 namespace sot::cli {
@@ -52,6 +53,12 @@ std::string percentEncode(const std::string& text) {
   return out;
 }
 
+/// The installed dashboard, in the data folder beside libsot (empty: no page is served).
+std::string dashboardDir() {
+  const std::string data = dataDir();
+  return data.empty() ? data : data + "/dashboard";
+}
+
 }  // namespace
 
 struct ApiService::Impl {
@@ -72,7 +79,7 @@ ApiService::ApiService(Runtime& runtime, Session& session, const Options& o,
   web::ServerOptions server;
   server.bind = o.get("bind", "127.0.0.1");
   server.port = portFrom(o);
-  server.staticDir = o.get("static", SOT_WEB_DIR);
+  server.staticDir = o.get("static", dashboardDir());
   api.loopback = web::isLoopbackAddress(server.bind);
   for (const auto& origin : splitCommas(o.get("allow-origin")))
     server.allowedOrigins.push_back(origin);

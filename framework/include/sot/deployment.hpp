@@ -41,7 +41,7 @@ class DeploymentError : public Error {
 
 struct DeploymentOptions {
   /// Where relative paths resolve when not found beside the descriptor. Empty: the
-  /// SOT_PROJECT_ROOT environment variable, else the source tree the framework was built from.
+  /// SOT_PROJECT_ROOT environment variable, else the data folder beside libsot (sot::dataDir()).
   std::string projectRoot;
 };
 

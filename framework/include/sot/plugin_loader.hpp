@@ -15,8 +15,7 @@ namespace sot {
 /// every entity they create.
 class PluginLoader {
  public:
-  /// The default search path: $SOT_PLUGIN_PATH (colon-separated) first, then the build tree's
-  /// plugin folder.
+  /// The default search path: $SOT_PLUGIN_PATH (colon-separated) first, then defaultPluginDir().
   explicit PluginLoader(Factory& factory);
 
   const std::vector<std::string>& searchPath() const { return path_; }
@@ -53,7 +52,8 @@ class PluginLoader {
   std::vector<Loaded> loaded_;
 };
 
-/// The build tree's plugin folder, compiled into the framework.
+/// The plugin folder found relative to libsot's own file (lib/sot/plugins/ beside lib/libsot.so,
+/// in the build tree as in an install prefix; see sot/paths.hpp); empty if it cannot be told.
 const char* defaultPluginDir();
 
 }  // namespace sot

@@ -3,6 +3,7 @@
 
 #include "builder.hpp"
 #include "descriptor.hpp"
+#include "sot/paths.hpp"
 
 namespace sot {
 
@@ -13,7 +14,7 @@ std::string defaultRoot(const DeploymentOptions& options) {
   if (const char* env = std::getenv("SOT_PROJECT_ROOT"); env != nullptr && *env != '\0') {
     return env;
   }
-  return SOT_PROJECT_ROOT;
+  return dataDir();
 }
 
 }  // namespace
