@@ -20,7 +20,7 @@ GENERATOR := $(shell command -v ninja >/dev/null 2>&1 && echo "-G Ninja")
 # ccache, where installed, makes rebuilds of unchanged sources (a fresh build folder) cheap.
 LAUNCHER := $(shell command -v ccache >/dev/null 2>&1 && echo "-DCMAKE_CXX_COMPILER_LAUNCHER=ccache")
 
-.PHONY: all deps web-deps configure build run test bench format tidy clean
+.PHONY: all deps web-deps configure build run test bench install format tidy clean
 
 all: build
 
@@ -70,6 +70,11 @@ test: build
 
 bench: build
 	@for b in $(BUILD_DIR)/bin/sot-bench-*; do echo "== $$b"; $$b || exit 1; done
+
+# bin/sot, lib/, lib/sot/plugins/ and share/sot/ under PREFIX (docs/architecture.md, "The layout").
+PREFIX ?= /usr/local
+install: build
+	cmake --install $(BUILD_DIR) --prefix $(PREFIX)
 
 format:
 	find framework components web tests -path '*/node_modules' -prune -o \( -name '*.cpp' -o -name '*.hpp' \) -print | xargs clang-format -i
