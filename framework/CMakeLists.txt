@@ -14,6 +14,7 @@ add_library(sot_framework SHARED
   src/json.cpp
   src/json_document.cpp
   src/log.cpp
+  src/metadata.cpp
   src/plugin.cpp
   src/plugin_loader.cpp
   src/pool.cpp

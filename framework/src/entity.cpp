@@ -58,13 +58,13 @@ void Entity::evaluateEachTick(SignalBase& s) {
   }
 }
 
-void Entity::addCommand(Command command) {
+Command& Entity::addCommand(Command command) {
   std::string key = command.name();
   if (commands_.count(key) != 0) {
     throw Error(ErrorCode::AlreadyExists,
                 "entity " + name_ + ": command '" + key + "' is declared twice");
   }
-  commands_.emplace(std::move(key), std::move(command));
+  return commands_.emplace(std::move(key), std::move(command)).first->second;
 }
 
 Value Entity::call(const std::string& command, const ValueList& args) {
@@ -79,13 +79,14 @@ Value Entity::call(const std::string& command, const ValueList& args) {
 }
 
 EntityInfo Entity::describe() const {
-  EntityInfo info{name_, type_, doc_, {}, {}};
+  EntityInfo info{name_, type_, doc_, {}, {}, metadata_};
   for (const SignalBase* s : signals_) {
     std::string source = s->source() ? s->source()->fullName() : std::string();
-    info.signals.push_back({s->name(), s->direction(), s->type(), s->status(), source, s->time()});
+    info.signals.push_back(
+        {s->name(), s->direction(), s->type(), s->status(), source, s->time(), s->metadata()});
   }
   for (const auto& [name, cmd] : commands_) {
-    info.commands.push_back({name, cmd.doc(), cmd.argTypes(), cmd.returnType()});
+    info.commands.push_back({name, cmd.doc(), cmd.argTypes(), cmd.returnType(), cmd.readOnly()});
   }
   return info;
 }

@@ -85,6 +85,13 @@ bool isMatrixArray(const json& j) {
 
 json number(double d) { return std::isfinite(d) ? json(d) : json(nullptr); }
 
+/// Adds "roles" and "properties", present even when empty so that clients need no default.
+void addMetadata(json& into, const Metadata& m) {
+  into["roles"] = m.roles;
+  into["properties"] = json::object();
+  for (const auto& [key, value] : m.properties) into["properties"][key] = value;
+}
+
 }  // namespace
 
 Value valueFromJson(const json& j, ValueType type, const Shape& shape, const std::string& what) {
@@ -181,26 +188,33 @@ json toJson(const EntityInfo& info) {
                {"status", statusName(s.status)}};
     if (!s.source.empty()) js["source"] = s.source;
     js["time"] = s.time == kNever ? json(nullptr) : json(s.time);
+    addMetadata(js, s.metadata);
     signals.push_back(std::move(js));
   }
   json commands = json::array();
   for (const CommandInfo& c : info.commands) {
     json args = json::array();
     for (ValueType t : c.args) args.push_back(typeName(t));
-    commands.push_back(
-        {{"name", c.name}, {"doc", c.doc}, {"args", args}, {"returns", typeName(c.returns)}});
+    commands.push_back({{"name", c.name},
+                        {"doc", c.doc},
+                        {"args", args},
+                        {"returns", typeName(c.returns)},
+                        {"read_only", c.readOnly}});
   }
-  return {{"name", info.name},
-          {"type", info.type},
-          {"doc", info.doc},
-          {"signals", signals},
-          {"commands", commands}};
+  json out = {{"name", info.name},
+              {"type", info.type},
+              {"doc", info.doc},
+              {"signals", signals},
+              {"commands", commands}};
+  addMetadata(out, info.metadata);
+  return out;
 }
 
 json graphToJson(const Pool& pool) {
   json entities = json::array();
   for (const Entity* e : pool.entities()) {
-    entities.push_back({{"name", e->name()}, {"type", e->className()}});
+    entities.push_back(
+        {{"name", e->name()}, {"type", e->className()}, {"roles", e->metadata().roles}});
   }
   json edges = json::array();
   for (const GraphEdge& edge : graphEdges(pool)) {

@@ -88,6 +88,54 @@ TEST(Entity, DescribeListsSignalsAndCommands) {
   EXPECT_EQ(info.commands[3].returns, ValueType::Vector);
 }
 
+/// An entity declaring metadata as a component would: roles and properties of its own and of
+/// its signals, and a read-only command.
+class Viewed : public Entity {
+ public:
+  explicit Viewed(const std::string& name) : Entity(name) {
+    setDescription("Viewed", "Has metadata");
+    addCommand("get", "Reads", [this] { return level; }).setReadOnly();
+    addCommand("set", "Writes", [this](std::int64_t v) { level = v; });
+    addRole("robot_model");
+    addRole("robot_model");
+    setProperty("urdf_command", "get");
+    pose.addRole("pose").setProperty("frame", "hand");
+  }
+  Output<Homogeneous> pose{this, "pose"};
+  Input<double> gain{this, "gain", 1.0};
+  std::int64_t level = 0;
+};
+
+TEST(Entity, MetadataAndReadOnlyCommandsAreDescribed) {
+  Viewed v("v");
+  const EntityInfo info = v.describe();
+  EXPECT_EQ(info.metadata.roles, std::vector<std::string>{"robot_model"}) << "each role once";
+  EXPECT_EQ(info.metadata.property("urdf_command"), "get");
+  EXPECT_EQ(info.metadata.property("missing"), "");
+  ASSERT_EQ(info.signals.size(), 2u);
+  EXPECT_TRUE(info.signals[0].metadata.hasRole("pose"));
+  EXPECT_EQ(info.signals[0].metadata.property("frame"), "hand");
+  EXPECT_TRUE(info.signals[1].metadata.empty());
+  ASSERT_EQ(info.commands.size(), 2u);
+  EXPECT_EQ(info.commands[0].name, "get");
+  EXPECT_TRUE(info.commands[0].readOnly);
+  EXPECT_FALSE(info.commands[1].readOnly) << "a command writes unless declared read-only";
+  EXPECT_EQ(v.commands().at("get").readOnly(), true);
+}
+
+TEST(Entity, MetadataWordsAreChecked) {
+  Metadata m;
+  EXPECT_EQ(errorOf([&] { m.addRole("Robot model"); }),
+            "role 'Robot model': expected lowercase letters, digits and '_', starting with a "
+            "letter");
+  EXPECT_EQ(errorOf([&] { m.setProperty("", "x"); }),
+            "property '': expected lowercase letters, digits and '_', starting with a letter");
+  m.addRole("level_report2");
+  m.setProperty("bit0", "a task is not met");
+  EXPECT_TRUE(m.hasRole("level_report2"));
+  EXPECT_FALSE(m.hasRole("level_report"));
+}
+
 TEST(Entity, TextListingsAsUpstream) {
   Calculator c("calc");
   EXPECT_EQ(c.displaySignals(),

@@ -60,7 +60,8 @@ TEST(Graph, JsonExport) {
   clockToLeft(pool);
   nlohmann::json j = graphToJson(pool);
   EXPECT_EQ(j, nlohmann::json::parse(R"({
-    "entities": [{"name": "clock", "type": "Clock"}, {"name": "left", "type": "Offset"}],
+    "entities": [{"name": "clock", "type": "Clock", "roles": []},
+                 {"name": "left", "type": "Offset", "roles": []}],
     "edges": [{"from": "clock.value", "to": "left.x"}]})"));
 }
 
@@ -71,12 +72,44 @@ TEST(Graph, EntityDescriptionJson) {
   nlohmann::json j = toJson(e.describe());
   EXPECT_EQ(j["name"], "e");
   EXPECT_EQ(j["type"], "Offset");
-  EXPECT_EQ(
-      j["signals"][0],
-      nlohmann::json::parse(
-          R"({"name":"x","direction":"in","type":"double","status":"constant","time":null})"));
+  EXPECT_EQ(j["signals"][0],
+            nlohmann::json::parse(
+                R"({"name":"x","direction":"in","type":"double","status":"constant","time":null,
+              "roles":[],"properties":{}})"));
   EXPECT_EQ(j["signals"][1]["time"], 4);
   EXPECT_TRUE(j["commands"].is_array());
+  EXPECT_EQ(j["roles"], nlohmann::json::array());
+  EXPECT_EQ(j["properties"], nlohmann::json::object());
+}
+
+/// An entity as a component declares its metadata.
+class Solver : public Entity {
+ public:
+  explicit Solver(const std::string& name) : Entity(name) {
+    setDescription("Solver", "");
+    addCommand("list", "", [] { return std::string(); }).setReadOnly();
+    addCommand("push", "", [](const std::string&) {});
+    addRole("solver");
+    setProperty("list_command", "list");
+    status.addRole("bitfield").setProperty("bit0", "a task is not met");
+  }
+  Output<std::int64_t> status{this, "status"};
+};
+
+TEST(Graph, MetadataInJson) {
+  Solver s("sot");
+  const nlohmann::json j = toJson(s.describe());
+  EXPECT_EQ(j["roles"], nlohmann::json::parse(R"(["solver"])"));
+  EXPECT_EQ(j["properties"], nlohmann::json::parse(R"({"list_command": "list"})"));
+  EXPECT_EQ(j["signals"][0]["roles"], nlohmann::json::parse(R"(["bitfield"])"));
+  EXPECT_EQ(j["signals"][0]["properties"],
+            nlohmann::json::parse(R"({"bit0": "a task is not met"})"));
+  EXPECT_EQ(j["commands"][0]["name"], "list");
+  EXPECT_EQ(j["commands"][0]["read_only"], true);
+  EXPECT_EQ(j["commands"][1]["read_only"], false);
+  Pool pool;
+  pool.add(std::make_unique<Solver>("sot"));
+  EXPECT_EQ(graphToJson(pool)["entities"][0]["roles"], nlohmann::json::parse(R"(["solver"])"));
 }
 
 }  // namespace

@@ -29,6 +29,15 @@ class Command {
   const std::vector<ValueType>& argTypes() const { return args_; }
   ValueType returnType() const { return returns_; }
 
+  /// A read-only command changes nothing: neither the graph, nor a signal, nor its entity's
+  /// configuration (a getter, a listing). Remote clients may call it where they may read
+  /// (docs/protocol.md); every other command counts as a write. Declared by the component.
+  bool readOnly() const { return readOnly_; }
+  Command& setReadOnly(bool readOnly = true) {
+    readOnly_ = readOnly;
+    return *this;
+  }
+
   /// Checks count, types and finiteness of the arguments, then runs the command. `owner` names
   /// the entity in error messages ("command IP.incr: argument 1: expected double, got string").
   Value call(const std::string& owner, const ValueList& args) const;
@@ -39,6 +48,7 @@ class Command {
   std::vector<ValueType> args_;
   ValueType returns_;
   Function fn_;
+  bool readOnly_ = false;
 };
 
 namespace detail {

@@ -26,6 +26,7 @@ struct SignalInfo {
   SignalStatus status;
   std::string source;  ///< "entity.signal" when plugged, else empty
   Time time;
+  Metadata metadata;
 };
 
 struct CommandInfo {
@@ -33,6 +34,7 @@ struct CommandInfo {
   std::string doc;
   std::vector<ValueType> args;
   ValueType returns;
+  bool readOnly;
 };
 
 /// Introspection as data: what upstream's help() and displaySignals() show.
@@ -42,6 +44,7 @@ struct EntityInfo {
   std::string doc;
   std::vector<SignalInfo> signals;
   std::vector<CommandInfo> commands;
+  Metadata metadata;
 };
 
 /// A named node of the graph owning signals and commands. Components derive from it and declare
@@ -66,6 +69,8 @@ class Entity {
   SignalBase& signal(const std::string& name) const;
 
   const std::map<std::string, Command>& commands() const { return commands_; }
+  /// What the entity is for, as it declares it for clients (docs/protocol.md).
+  const Metadata& metadata() const { return metadata_; }
   /// Runs a command; throws sot::Error naming the entity, command and argument at fault.
   Value call(const std::string& command, const ValueList& args);
 
@@ -107,11 +112,17 @@ class Entity {
   /// Declares that `s` is evaluated at every tick (an input the tick hook reads, for instance).
   void evaluateEachTick(SignalBase& s);
 
+  /// Returns the command as stored, to mark it read-only: `addCommand(...).setReadOnly()`.
   template <class F>
-  void addCommand(std::string name, std::string doc, F&& f) {
-    addCommand(makeCommand(name, std::move(doc), std::forward<F>(f)));
+  Command& addCommand(std::string name, std::string doc, F&& f) {
+    return addCommand(makeCommand(name, std::move(doc), std::forward<F>(f)));
   }
-  void addCommand(Command command);
+  Command& addCommand(Command command);
+  /// Declares a role or a property of the entity (Metadata).
+  void addRole(const std::string& role) { metadata_.addRole(role); }
+  void setProperty(const std::string& key, std::string value) {
+    metadata_.setProperty(key, std::move(value));
+  }
 
  private:
   friend class SignalBase;
@@ -129,6 +140,7 @@ class Entity {
   std::vector<SignalBase*> signals_;
   std::vector<SignalBase*> tickSignals_;
   std::map<std::string, Command> commands_;
+  Metadata metadata_;
 };
 
 }  // namespace sot

@@ -27,7 +27,7 @@ Value valueFromJsonGuess(const nlohmann::json& j, const std::string& what);
 nlohmann::json valueToJson(const Value& v);
 
 nlohmann::json toJson(const EntityInfo& info);
-/// {"entities": [{"name", "type"}], "edges": [{"from", "to"}]}
+/// {"entities": [{"name", "type", "roles"}], "edges": [{"from", "to"}]}
 nlohmann::json graphToJson(const Pool& pool);
 /// [{"type", "plugin", "doc", "params"}], params as a JSON Schema.
 nlohmann::json factoryToJson(const Factory& factory);

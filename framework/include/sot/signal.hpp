@@ -10,6 +10,7 @@
 #include <utility>
 #include <vector>
 
+#include "sot/metadata.hpp"
 #include "sot/value.hpp"
 
 namespace sot {
@@ -143,6 +144,17 @@ class SignalBase {
   bool managed() const { return managed_; }
   void setManaged(bool managed) { managed_ = managed; }
 
+  /// What the signal is for, as its entity declares it for clients (docs/protocol.md).
+  const Metadata& metadata() const { return metadata_; }
+  SignalBase& addRole(const std::string& role) {
+    metadata_.addRole(role);
+    return *this;
+  }
+  SignalBase& setProperty(const std::string& key, std::string value) {
+    metadata_.setProperty(key, std::move(value));
+    return *this;
+  }
+
  protected:
   SignalBase(Entity* entity, std::string name, Direction direction, ValueType type, Shape shape);
 
@@ -207,6 +219,7 @@ class SignalBase {
   Direction direction_;
   ValueType type_;
   Shape shape_;
+  Metadata metadata_;
 };
 
 template <class T>
