@@ -31,8 +31,9 @@ Device::Device(const std::string& name) : Entity(name) {
   evaluateEachTick(upperVl_);
   state_.write(Vector(), kNever);
   velocity_.write(Vector(), kNever);
-  addCommand("getDimension", "Size of q and v (nv)",
-             [this] { return static_cast<std::int64_t>(config_.nv); });
+  addCommand("getDimension", "Size of q and v (nv)", [this] {
+    return static_cast<std::int64_t>(config_.nv);
+  }).setReadOnly();
   addCommand("setState", "Set q (between ticks)", [this](const Vector& q) { setState(q); });
   addCommand("set", "Set q (upstream's name for setState)",
              [this](const Vector& q) { setState(q); });
@@ -41,8 +42,9 @@ Device::Device(const std::string& name) : Entity(name) {
              [this](const Homogeneous& m) { setRoot(m); });
   addCommand("setControlInputType", "\"velocity\" or \"acceleration\"",
              [this](const std::string& type) { setControlType(type); });
-  addCommand("getControlInputType", "\"velocity\" or \"acceleration\"",
-             [this] { return std::string(controlTypeName(config_.control)); });
+  addCommand("getControlInputType", "\"velocity\" or \"acceleration\"", [this] {
+    return std::string(controlTypeName(config_.control));
+  }).setReadOnly();
   addCommand("increment", "Integrate once over dt seconds, outside the loop",
              [this](double dt) { increment(dt); });
 }

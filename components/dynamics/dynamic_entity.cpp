@@ -19,7 +19,9 @@ struct Dynamic::OpPoint {
         jacobian(&owner, "J" + name, jacobianFunction(owner, JacobianFrame::Local),
                  {&owner.kinematics_}),
         worldJacobian(&owner, "J" + name + "_world",
-                      jacobianFunction(owner, JacobianFrame::WorldAligned), {&owner.kinematics_}) {}
+                      jacobianFunction(owner, JacobianFrame::WorldAligned), {&owner.kinematics_}) {
+    pose.addRole("pose").setProperty("frame", f.name);
+  }
 
   std::function<void(Matrix&, Time)> jacobianFunction(Dynamic& owner, JacobianFrame reference) {
     return [this, &owner, reference](Matrix& j, Time t) {
@@ -96,13 +98,22 @@ Dynamic::Dynamic(const std::string& name)
     ValueList names;
     for (const auto& n : model_->jointNames()) names.emplace_back(n);
     return names;
-  });
-  addCommand("getDimension", "Size of q and v (nv)",
-             [this] { return static_cast<std::int64_t>(model_->nv); });
-  addCommand("getUrdf", "The URDF text the model was read from (for viewers)",
-             [this] { return urdfText_; });
-  addCommand("displayModel", "Bodies, joints and frames of the model",
-             [this] { return displayModel(); });
+  }).setReadOnly();
+  addCommand("getDimension", "Size of q and v (nv)", [this] {
+    return static_cast<std::int64_t>(model_->nv);
+  }).setReadOnly();
+  addCommand("getUrdf", "The URDF text the model was read from (for viewers)", [this] {
+    return urdfText_;
+  }).setReadOnly();
+  addCommand("displayModel", "Bodies, joints and frames of the model", [this] {
+    return displayModel();
+  }).setReadOnly();
+  // For viewers: the model, its configuration and what to draw of it (docs/protocol.md).
+  addRole("robot_model");
+  setProperty("urdf_command", "getUrdf");
+  setProperty("joint_names_command", "getJointNames");
+  position_.addRole("configuration");
+  com_.addRole("com");
 }
 
 Dynamic::~Dynamic() = default;

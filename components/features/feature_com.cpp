@@ -4,7 +4,7 @@
 
 namespace sot::features {
 
-FeatureCom::FeatureCom(const std::string& name) : Entity(name) {}
+FeatureCom::FeatureCom(const std::string& name) : Entity(name) { reference_.addRole("target"); }
 
 void FeatureCom::computeError(Vector& e, Time t) {
   const Vector& c = com_(t);

@@ -2,7 +2,9 @@
 
 namespace sot::features {
 
-FeaturePoint6d::FeaturePoint6d(const std::string& name) : Entity(name) {}
+FeaturePoint6d::FeaturePoint6d(const std::string& name) : Entity(name) {
+  reference_.addRole("target");
+}
 
 void FeaturePoint6d::computeError(Vector& e, Time t) {
   poseError(position_(t), reference_(t), pe_, true);

@@ -6,7 +6,9 @@
 
 namespace sot::features {
 
-FeatureVisualPoint::FeatureVisualPoint(const std::string& name) : Entity(name) {}
+FeatureVisualPoint::FeatureVisualPoint(const std::string& name) : Entity(name) {
+  target_.addRole("target");
+}
 
 ParamSchema FeatureVisualPoint::paramSchema() {
   ParamSchema s;

@@ -41,7 +41,9 @@ struct LinearCombination : VariadicOpBase {
       setCoeffs(c, "setCoeffs");
       h.changed();
     });
-    h.command("getCoeffs", "The coefficients, one per input", [this] { return coeffs_; });
+    Command& get =
+        h.command("getCoeffs", "The coefficients, one per input", [this] { return coeffs_; });
+    get.setReadOnly();
   }
   void setCoeffs(const Vector& c, const char* what) {
     if (c.size() != coeffs_.size()) {

@@ -40,10 +40,10 @@ class OperatorEntity : public Entity {
     Op::params(s);
     return s;
   }
-  /// Declares one of the op's commands.
+  /// Declares one of the op's commands; returns it, to mark it read-only.
   template <class F>
-  void command(std::string name, std::string doc, F&& f) {
-    addCommand(std::move(name), std::move(doc), std::forward<F>(f));
+  Command& command(std::string name, std::string doc, F&& f) {
+    return addCommand(std::move(name), std::move(doc), std::forward<F>(f));
   }
   /// The configuration changed (a command ran): recompute sout at the next read. A constant set
   /// on sout stays.

@@ -37,7 +37,8 @@ class VariadicOperator final : public OperatorEntity<Op> {
                   "Set the number of inputs (param n in descriptors; plug the new inputs after)",
                   [this](std::int64_t n) { setSignalNumber(n); });
     this->command("getSignalNumber", "Number of inputs",
-                  [this] { return static_cast<std::int64_t>(inputs_.size()); });
+                  [this] { return static_cast<std::int64_t>(inputs_.size()); })
+        .setReadOnly();
     this->start();
   }
   static ParamSchema paramSchema() {

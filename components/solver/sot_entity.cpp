@@ -50,9 +50,28 @@ Sot::Sot(const std::string& name)
     ValueList names;
     for (const std::string& n : list()) names.emplace_back(n);
     return names;
-  });
-  addCommand("display", "The stack with each level's residual, rank and active bounds",
-             [this] { return display(); });
+  }).setReadOnly();
+  addCommand("display", "The stack with each level's residual, rank and active bounds", [this] {
+    return display();
+  }).setReadOnly();
+  declareMetadata();
+}
+
+void Sot::declareMetadata() {
+  addRole("solver");
+  setProperty("accepts", "task");
+  for (const char* c : {"list", "push", "remove", "up", "down"}) {
+    setProperty(std::string(c) + "_command", c);
+  }
+  residuals_.addRole("level_report").setProperty("label", "residual");
+  ranks_.addRole("level_report").setProperty("label", "rank");
+  active_.addRole("level_report").setProperty("label", "active");
+  status_.addRole("bitfield")
+      .setProperty("bit0", "a task is not met")
+      .setProperty("bit1", "the iteration cap stopped a level")
+      .setProperty("bit2", "the joint limits cannot be met")
+      .setProperty("clear", "every task met");
+  limitsActive_.addRole("report").setProperty("label", "joint-limit rows at a bound");
 }
 
 Sot::~Sot() = default;

@@ -69,6 +69,8 @@ class Sot : public Entity {
   /// subscription computes nothing) at no cost beyond a copy.
   void publishReports(Time t);
   std::string display() const;
+  /// Roles and properties for clients: a solver, its stack commands and reports.
+  void declareMetadata();
 
   Eigen::Index nv_ = 0;
   double period_ = 0.005;

@@ -21,7 +21,10 @@ FeatureTask::FeatureTask(const std::string& name) : Entity(name) {
   addCommand("remove", "Remove feature NAME from the stack",
              [this](const std::string& f) { remove(f); });
   addCommand("clear", "Remove every feature", [this] { clear(); });
-  addCommand("list", "The stacked features, in order", [this] { return toList(stack_.names()); });
+  addCommand("list", "The stacked features, in order", [this] {
+    return toList(stack_.names());
+  }).setReadOnly();
+  addRole("task");
 }
 
 void FeatureTask::addFeaturesParam(ParamSchema& schema) {

@@ -8,7 +8,10 @@ Task::Task(const std::string& name) : FeatureTask(name) {
   Task::rewire();
   addCommand("setWithDerivative", "Feed-forward on or off: task -= errorTimeDerivative",
              [this](bool on) { setWithDerivative(on); });
-  addCommand("getWithDerivative", "Whether feed-forward is on", [this] { return withDerivative_; });
+  addCommand("getWithDerivative", "Whether feed-forward is on", [this] {
+    return withDerivative_;
+  }).setReadOnly();
+  errorNorm_.addRole("error_norm");
 }
 
 ParamSchema Task::paramSchema() {

@@ -7,7 +7,7 @@ namespace sot::tutorial {
 FeedbackController::FeedbackController(const std::string& name) : Entity(name) {
   addCommand("setGain", "Set the feedback gain (a vector of the state's size)",
              [this](const Vector& g) { gain_.setValue(Value(g)); });
-  addCommand("getGain", "Get the feedback gain", [this] { return gain_.value(); });
+  addCommand("getGain", "Get the feedback gain", [this] { return gain_.value(); }).setReadOnly();
 }
 
 void FeedbackController::computeForce(double& force, Time t) {

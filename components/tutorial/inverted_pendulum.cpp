@@ -11,13 +11,17 @@ InvertedPendulum::InvertedPendulum(const std::string& name) : Entity(name) {
   evaluateEachTick(force_);
   addCommand("incr", "Integrate dynamics for time step provided as input",
              [this](double dt) { incr(positive("time step", dt)); });
-  addCommand("getCartMass", "Get cart mass", [this] { return params_.cartMass; });
+  addCommand("getCartMass", "Get cart mass", [this] { return params_.cartMass; }).setReadOnly();
   addCommand("setCartMass", "Set cart mass",
              [this](double v) { params_.cartMass = positive("cart mass", v); });
-  addCommand("getPendulumMass", "Get pendulum mass", [this] { return params_.pendulumMass; });
+  addCommand("getPendulumMass", "Get pendulum mass", [this] {
+    return params_.pendulumMass;
+  }).setReadOnly();
   addCommand("setPendulumMass", "Set pendulum mass",
              [this](double v) { params_.pendulumMass = positive("pendulum mass", v); });
-  addCommand("getPendulumLength", "Get pendulum length", [this] { return params_.length; });
+  addCommand("getPendulumLength", "Get pendulum length", [this] {
+    return params_.length;
+  }).setReadOnly();
   addCommand("setPendulumLength", "Set pendulum length",
              [this](double v) { params_.length = positive("pendulum length", v); });
 }

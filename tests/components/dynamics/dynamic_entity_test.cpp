@@ -69,6 +69,24 @@ TEST_F(DynamicTest, OutputsAreTheModelsAndComputeOnlyWhatIsRead) {
   e.call("createOpPoint", {Value("elbow"), Value("panda_link4")});
   EXPECT_NE(e.findSignal("Jelbow"), nullptr);
   EXPECT_THROW(e.call("createOpPoint", {Value("x"), Value("nowhere")}), Error);
+
+  // What viewers find through the metadata: the same model, its q, its poses and CoM.
+  const Metadata& m = e.metadata();
+  ASSERT_TRUE(m.hasRole("robot_model"));
+  const Command& urdfCommand = e.commands().at(m.property("urdf_command"));
+  EXPECT_TRUE(urdfCommand.readOnly());
+  EXPECT_EQ(e.call(urdfCommand.name(), {}).asString(), text);
+  const std::string names = m.property("joint_names_command");
+  EXPECT_TRUE(e.commands().at(names).readOnly());
+  EXPECT_EQ(e.call(names, {}).asList().size(), static_cast<std::size_t>(model.nv));
+  EXPECT_TRUE(e.signal("position").metadata().hasRole("configuration"));
+  EXPECT_TRUE(e.signal("com").metadata().hasRole("com"));
+  for (const char* op : {"hand", "elbow"}) {
+    EXPECT_TRUE(e.signal(op).metadata().hasRole("pose")) << op;
+    EXPECT_FALSE(e.signal(std::string("J") + op).metadata().hasRole("pose")) << op;
+  }
+  EXPECT_EQ(e.signal("elbow").metadata().property("frame"), "panda_link4");
+  EXPECT_FALSE(e.commands().at("createOpPoint").readOnly()) << "it adds signals";
 }
 
 TEST_F(DynamicTest, ADeploymentBuildsItWithItsOpPoints) {

@@ -66,6 +66,22 @@ TEST_F(FeatureTest, Point6dErrorIsTranslationAndThetaUInTheOpPointFrame) {
   EXPECT_EQ(vec(f, "errordot"), Vector(Vector::Zero(6))) << "a reference at rest";
 }
 
+TEST_F(FeatureTest, WorldTargetsAreDeclaredForViewers) {
+  const auto targets = [&](const std::string& type) {
+    std::vector<std::string> out;
+    for (const SignalBase* s : make(type, "t" + type).signals()) {
+      if (s->metadata().hasRole("target")) out.push_back(s->name());
+    }
+    return out;
+  };
+  using Names = std::vector<std::string>;
+  EXPECT_EQ(targets("FeaturePoint6d"), Names{"reference"});
+  EXPECT_EQ(targets("FeatureCom"), Names{"reference"});
+  EXPECT_EQ(targets("FeatureVisualPoint"), Names{"target"});
+  EXPECT_EQ(targets("FeaturePose"), Names{}) << "its reference is relative to frame A";
+  EXPECT_EQ(targets("FeaturePosture"), Names{}) << "joint space";
+}
+
 TEST_F(FeatureTest, Point6dErrordotFollowsAMovingReference) {
   std::mt19937 rng(4);
   std::uniform_real_distribution<double> u(-1.0, 1.0);

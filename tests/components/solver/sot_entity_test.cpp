@@ -121,6 +121,35 @@ TEST_F(SotTest, CommandsEditTheStack) {
   EXPECT_LT(tick(*g, 4).norm(), 1e-15);
 }
 
+TEST_F(SotTest, ItDescribesItselfAsASolverForClients) {
+  auto g = load(R"({"dimension": 3, "stack": ["t1", "t2", "t3"]})");
+  Entity& sot = g->pool.entity("sot");
+  const Metadata& m = sot.metadata();
+  ASSERT_TRUE(m.hasRole("solver"));
+  EXPECT_EQ(m.property("accepts"), "task");
+  for (const char* use : {"list", "push", "remove", "up", "down"}) {
+    const std::string name = m.property(std::string(use) + "_command");
+    ASSERT_EQ(sot.commands().count(name), 1u) << use;
+    EXPECT_EQ(sot.commands().at(name).readOnly(), name == "list") << name;
+  }
+  EXPECT_TRUE(sot.commands().at("display").readOnly());
+  tick(*g, 0);
+  // A level report has one value per task of the list; t1 and t3 conflict: bit 0 is set.
+  std::vector<std::string> labels;
+  for (const SignalBase* s : sot.signals()) {
+    if (!s->metadata().hasRole("level_report")) continue;
+    labels.push_back(s->metadata().property("label"));
+    EXPECT_EQ(s->peek().asVector().size(), 3) << s->name();
+  }
+  EXPECT_EQ(labels, (std::vector<std::string>{"residual", "rank", "active"}));
+  const SignalBase& status = sot.signal("status");
+  ASSERT_TRUE(status.metadata().hasRole("bitfield"));
+  EXPECT_EQ(status.peek().asInt(), 1);
+  EXPECT_EQ(status.metadata().property("bit0"), "a task is not met");
+  EXPECT_EQ(status.metadata().property("clear"), "every task met");
+  EXPECT_TRUE(sot.signal("limitsActive").metadata().hasRole("report"));
+}
+
 TEST_F(SotTest, CommandErrorsNameTheTask) {
   auto g = load(R"({"dimension": 3, "stack": ["t1"]})");
   Entity& sot = g->pool.entity("sot");

@@ -63,6 +63,19 @@ TEST_F(TaskTest, TaskIsMinusGainTimesErrorAndErrorNormIsItsNorm) {
   EXPECT_EQ(vec("U.task", 0), Vector(-e1_));
 }
 
+TEST_F(TaskTest, TasksAreWhatASolverPushesForClients) {
+  for (const char* type : {"Task", "TaskUnilateral"}) {
+    Entity& t = create(type, std::string("m") + type);
+    EXPECT_TRUE(t.metadata().hasRole("task")) << type;
+    EXPECT_TRUE(t.commands().at("list").readOnly()) << type;
+    EXPECT_FALSE(t.commands().at("add").readOnly()) << type;
+  }
+  const Entity& task = pool_.entity("mTask");
+  EXPECT_TRUE(task.signal("errorNorm").metadata().hasRole("error_norm"));
+  EXPECT_TRUE(task.commands().at("getWithDerivative").readOnly());
+  EXPECT_FALSE(task.commands().at("setWithDerivative").readOnly());
+}
+
 TEST_F(TaskTest, FeedForwardSubtractsTheStackedErrordot) {
   stackTwo();
   Entity& t = pool_.entity("T");
