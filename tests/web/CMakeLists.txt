@@ -6,6 +6,7 @@ add_dependencies(cli_test sot)
 
 # The API server, real on a free loopback port, with real HTTP and WebSocket clients.
 sot_add_test(api_server_test SOURCES api_methods_test.cpp api_errors_test.cpp api_stream_test.cpp
+             api_graph_test.cpp
              http_client.cpp ws_client.cpp stalled_client.cpp LINK sot_server Boost::headers websocketpp::websocketpp
              nlohmann_json::nlohmann_json)
 target_compile_definitions(api_server_test PRIVATE SOT_TEST_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

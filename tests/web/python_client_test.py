@@ -71,6 +71,11 @@ class ClientTest(unittest.TestCase):
         with self.assertRaises(RpcError) as e:
             anonymous.set("controller.gain", [0.0, 0.0, 0.0, 0.0])
         self.assertEqual(e.exception.code, -32001)
+        # A read-only command is a read; any other command is a write.
+        self.assertEqual(anonymous.command("robot", "getCartMass"), 1.0)
+        with self.assertRaises(RpcError) as e:
+            anonymous.command("robot", "setCartMass", 2.0)
+        self.assertEqual(e.exception.code, -32001)
         with self.assertRaises(TransportError):
             Client(self.server.url, token="wrong").info()
 

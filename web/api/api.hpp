@@ -1,5 +1,6 @@
 #pragma once
 
+#include <atomic>
 #include <cstdint>
 #include <functional>
 #include <memory>
@@ -22,7 +23,7 @@ namespace sot::api {
 
 /// The protocol's version, reported by runtime.info. The major number changes when a method
 /// or a result changes incompatibly.
-inline constexpr const char* kProtocolVersion = "1.0";
+inline constexpr const char* kProtocolVersion = "1.1";
 
 struct ApiOptions {
   /// Bound to a loopback address: reads need no token. Otherwise every call needs it.
@@ -41,6 +42,19 @@ struct ApiOptions {
   std::string baseDir;
 };
 
+/// Counts the changes of the graph made through the API (entities, signals, plugs, an input
+/// turned constant, a deployment loaded): the methods bump it once a change is done, and each
+/// WebSocket client's Subscriptions compares it on the streaming timer to send graph.changed.
+/// The API is the only way to change a running graph, so nothing else needs counting.
+class GraphVersion {
+ public:
+  std::uint64_t value() const { return value_.load(std::memory_order_acquire); }
+  void bump() { value_.fetch_add(1, std::memory_order_acq_rel); }
+
+ private:
+  std::atomic<std::uint64_t> value_{0};
+};
+
 /// Runtime watches shared by every subscription to the same signals, in the same order: the
 /// loop copies each set of values once per tick however many clients stream it.
 class WatchPool {
@@ -57,11 +71,17 @@ class WatchPool {
   std::vector<std::pair<std::vector<std::string>, std::weak_ptr<Shared>>> entries_;
 };
 
-/// A WebSocket client's subscriptions: snapshots of their signals turned into signal.update
-/// notifications at each one's rate. Owned by the transport, one per connection.
+/// A WebSocket client's notifications: snapshots of its subscriptions' signals turned into
+/// signal.update at each one's rate, and graph.changed after a change of the graph. Owned by
+/// the transport, one per connection.
 class Subscriptions {
  public:
-  Subscriptions(Runtime& runtime, const ApiOptions& options, WatchPool& pool);
+  /// The key poll() gives graph.changed (subscriptions count from 1): the transport keeps the
+  /// newest notification per key, so that changes in a burst make one.
+  static constexpr std::int64_t kGraphChanged = 0;
+
+  Subscriptions(Runtime& runtime, const ApiOptions& options, WatchPool& pool,
+                const GraphVersion& graph);
   Subscriptions(const Subscriptions&) = delete;
   Subscriptions& operator=(const Subscriptions&) = delete;
   /// Stops every watch.
@@ -72,8 +92,10 @@ class Subscriptions {
   bool remove(std::int64_t id);
   bool empty() const;
 
-  /// Appends the notifications due at `nowNs` (steady clock), each as (subscription, JSON
-  /// text): one per subscription whose period has elapsed and whose signals have a newer tick.
+  /// Appends the notifications due at `nowNs` (steady clock), each as (key, JSON text):
+  /// graph.changed (key kGraphChanged) when the graph's version moved since the last poll, then
+  /// one signal.update per subscription (key: its id) whose period has elapsed and whose
+  /// signals have a newer tick. Call it for every client, subscribed or not.
   void poll(std::int64_t nowNs, std::vector<std::pair<std::int64_t, std::string>>& out);
 
  private:
@@ -81,6 +103,8 @@ class Subscriptions {
   Runtime& runtime_;
   const ApiOptions& options_;
   WatchPool& pool_;
+  const GraphVersion& graph_;
+  std::uint64_t graphSeen_;
   mutable std::mutex mutex_;
   std::vector<std::unique_ptr<Entry>> entries_;
   std::int64_t next_ = 1;
@@ -111,6 +135,7 @@ class Dispatcher {
   bool tokenMatches(const std::string& token) const;
   const ApiOptions& options() const { return options_; }
   Runtime& runtime() { return runtime_; }
+  const GraphVersion& graphVersion() const { return graphVersion_; }
   /// A new client's (empty) subscriptions, sharing this dispatcher's watches.
   std::unique_ptr<Subscriptions> newSubscriptions();
 
@@ -119,6 +144,7 @@ class Dispatcher {
   Runtime& runtime_;
   ApiOptions options_;
   WatchPool watches_;
+  GraphVersion graphVersion_;
   std::unique_ptr<Methods> methods_;
 };
 

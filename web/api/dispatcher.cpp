@@ -145,13 +145,13 @@ Dispatcher::Dispatcher(Runtime& runtime, LiveDeployment& live, const Factory& fa
       options_(std::move(options)),
       watches_(runtime),
       methods_(std::make_unique<Methods>()) {
-  methods_->table = makeMethods(runtime_, live, factory, options_, *this);
+  methods_->table = makeMethods(runtime_, live, factory, options_, *this, graphVersion_);
 }
 
 Dispatcher::~Dispatcher() = default;
 
 std::unique_ptr<Subscriptions> Dispatcher::newSubscriptions() {
-  return std::make_unique<Subscriptions>(runtime_, options_, watches_);
+  return std::make_unique<Subscriptions>(runtime_, options_, watches_, graphVersion_);
 }
 
 bool Dispatcher::tokenMatches(const std::string& token) const {
@@ -191,11 +191,13 @@ Json callOne(const Json& request, Client& client, const MethodTable& table,
     const auto it = table.find(name);
     if (it == table.end()) throw RpcError(kMethodNotFound, "unknown method \"" + name + "\"");
     const Method& m = it->second;
-    if ((m.write || !options.loopback) && !client.authenticated && name != "auth") {
+    const bool write = m.write && !(m.mayRead && options.loopback);
+    if ((write || !options.loopback) && !client.authenticated && name != "auth") {
       throw RpcError(kUnauthorized, "method " + name + " needs the token" +
-                                        (m.write ? "" : " (the server is not bound to loopback)"));
+                                        (write ? "" : " (the server is not bound to loopback)"));
     }
-    if (m.write && client.writeAllowed && !client.writeAllowed()) {
+    // A client without the token here only reads (the method refuses it the rest): no budget.
+    if (m.write && client.authenticated && client.writeAllowed && !client.writeAllowed()) {
       throw RpcError(kRateLimited, "too many writes: at most " +
                                        std::to_string(static_cast<int>(options.writesPerSecond)) +
                                        " per second, in bursts of " +

@@ -182,10 +182,11 @@ struct SignalState {
   Value value;
 };
 
-Json signalSet(Runtime& rt, const Json& params) {
+Json signalSet(Runtime& rt, const Json& params, GraphVersion& graph) {
   const std::string path = stringParam(params, "signal");
   const Json& value = requiredParam(params, "value");
-  return rt.execute([&](Graph& g) {
+  bool reshaped = false;
+  Json result = rt.execute([&](Graph& g) {
     SignalBase& s = g.pool.signal(path);
     const SignalState before(s);
     s.setValue(valueFromJson(value, s.type(), s.shape(), "signal " + path));
@@ -193,8 +194,12 @@ Json signalSet(Runtime& rt, const Json& params) {
       before.restore(g.pool);
       g.scheduler.compile();
     });
+    // A plugged input turned constant (or a computed output): the graph changed, not a value.
+    reshaped = s.status() != before.status;
     return tickResult(rt);
   });
+  if (reshaped) graph.bump();
+  return result;
 }
 
 /// Runs `change` on the graph and compiles it; when that fails, `undo` restores the graph and
@@ -245,7 +250,28 @@ Json signalUnplug(Runtime& rt, const Json& params) {
   });
 }
 
-Json commandCall(Runtime& rt, const Json& params) {
+/// Bumps the graph's version when, during its lifetime, the pool's counters of entities, plugs
+/// and signals moved (a command that created an op-point, pushed a task), returned or thrown.
+class ShapeWatch {
+ public:
+  ShapeWatch(const Pool& pool, GraphVersion& graph)
+      : pool_(pool), graph_(graph), before_(counters(pool)) {}
+  ShapeWatch(const ShapeWatch&) = delete;
+  ShapeWatch& operator=(const ShapeWatch&) = delete;
+  ~ShapeWatch() {
+    if (counters(pool_) != before_) graph_.bump();
+  }
+
+ private:
+  static std::pair<std::uint64_t, std::uint64_t> counters(const Pool& p) {
+    return {p.generation(), p.signalChanges()};
+  }
+  const Pool& pool_;
+  GraphVersion& graph_;
+  std::pair<std::uint64_t, std::uint64_t> before_;
+};
+
+Json commandCall(Runtime& rt, const Json& params, const Client& client, GraphVersion& graph) {
   const std::string entity = stringParam(params, "entity");
   const std::string command = stringParam(params, "command");
   const Json args = params.value("args", Json::array());
@@ -255,6 +281,11 @@ Json commandCall(Runtime& rt, const Json& params) {
     const auto it = e.commands().find(command);
     if (it == e.commands().end()) {
       throw Error(ErrorCode::NotFound, "entity " + entity + " has no command " + command);
+    }
+    // Checked on the command itself, in the same request that runs it.
+    if (!client.authenticated && !it->second.readOnly()) {
+      throw RpcError(kUnauthorized,
+                     "command " + entity + "." + command + " is not read-only: it needs the token");
     }
     const std::vector<ValueType>& types = it->second.argTypes();
     if (args.size() != types.size()) {
@@ -267,26 +298,37 @@ Json commandCall(Runtime& rt, const Json& params) {
       values.push_back(
           valueFromJson(args[i], types[i], Shape{}, "params.args[" + std::to_string(i) + "]"));
     }
+    const ShapeWatch watch(g.pool, graph);
     return e.call(command, values);
   });
   return {{"result", valueToJson(result)}};
 }
 
-Json graphGet(Runtime& rt) {
+Json graphGet(Runtime& rt, const GraphVersion& graph) {
+  // Read first: every change counted up to it is done, so the graph is at least this version.
+  const std::uint64_t version = graph.value();
+  struct Node {
+    std::string name, type;
+    std::vector<std::string> roles;
+  };
   struct Capture {
-    std::vector<std::pair<std::string, std::string>> entities;
+    std::vector<Node> entities;
     std::vector<GraphEdge> edges;
   };
   const Capture c = rt.execute([](Graph& g) {
     Capture out;
-    for (const Entity* e : g.pool.entities()) out.entities.emplace_back(e->name(), e->className());
+    for (const Entity* e : g.pool.entities()) {
+      out.entities.push_back({e->name(), e->className(), e->metadata().roles});
+    }
     out.edges = graphEdges(g.pool);
     return out;
   });
   Json entities = Json::array(), edges = Json::array();
-  for (const auto& [name, type] : c.entities) entities.push_back({{"name", name}, {"type", type}});
+  for (const Node& n : c.entities) {
+    entities.push_back({{"name", n.name}, {"type", n.type}, {"roles", n.roles}});
+  }
   for (const GraphEdge& e : c.edges) edges.push_back({{"from", e.from}, {"to", e.to}});
-  return {{"entities", entities}, {"edges", edges}};
+  return {{"entities", entities}, {"edges", edges}, {"version", version}};
 }
 
 Json subscribe(const Json& params, Client& client) {
@@ -333,16 +375,27 @@ Json deploymentLoad(Runtime& rt, LiveDeployment& live, const Json& params,
   return tickResult(rt);
 }
 
+/// A write that always changes the graph: its version moves once it succeeded.
+Method reshaping(std::function<Json(const Json&, Client&)> fn, GraphVersion& graph) {
+  return Method{[fn = std::move(fn), &graph](const Json& p, Client& c) {
+                  Json result = fn(p, c);
+                  graph.bump();
+                  return result;
+                },
+                true};
+}
+
 }  // namespace
 
 MethodTable makeMethods(Runtime& rt, LiveDeployment& live, const Factory& factory,
-                        const ApiOptions& options, const Dispatcher& dispatcher) {
+                        const ApiOptions& options, const Dispatcher& dispatcher,
+                        GraphVersion& graph) {
   MethodTable t;
-  const auto read = [&t](const char* name, std::function<Json(const Json&, Client&)> fn) {
-    t[name] = Method{std::move(fn), false};
-  };
-  const auto write = [&t](const char* name, std::function<Json(const Json&, Client&)> fn) {
-    t[name] = Method{std::move(fn), true};
+  using Run = std::function<Json(const Json&, Client&)>;
+  const auto read = [&t](const char* name, Run fn) { t[name] = Method{std::move(fn), false}; };
+  const auto write = [&t](const char* name, Run fn) { t[name] = Method{std::move(fn), true}; };
+  const auto reshape = [&t, &graph](const char* name, Run fn) {
+    t[name] = reshaping(std::move(fn), graph);
   };
   read("auth", [&dispatcher](const Json& p, Client& c) {
     if (!dispatcher.tokenMatches(stringParam(p, "token"))) {
@@ -359,24 +412,26 @@ MethodTable makeMethods(Runtime& rt, LiveDeployment& live, const Factory& factor
   read("factory.list", [&factory](const Json&, Client&) { return factoryToJson(factory); });
   read("entity.list", [&rt](const Json&, Client&) { return entityList(rt); });
   read("entity.describe", [&rt](const Json& p, Client&) { return entityDescribe(rt, p); });
-  write("entity.create", [&rt, &live, &options](const Json& p, Client&) {
+  reshape("entity.create", [&rt, &live, &options](const Json& p, Client&) {
     return entityCreate(rt, live, p, options);
   });
-  write("entity.delete", [&rt, &live, &options](const Json& p, Client&) {
+  reshape("entity.delete", [&rt, &live, &options](const Json& p, Client&) {
     return entityDelete(rt, live, p, options);
   });
   read("signal.get", [&rt](const Json& p, Client&) { return signalGet(rt, p); });
-  write("signal.set", [&rt](const Json& p, Client&) { return signalSet(rt, p); });
-  write("signal.plug", [&rt](const Json& p, Client&) { return signalPlug(rt, p); });
-  write("signal.unplug", [&rt](const Json& p, Client&) { return signalUnplug(rt, p); });
-  write("command.call", [&rt](const Json& p, Client&) { return commandCall(rt, p); });
-  read("graph.get", [&rt](const Json&, Client&) { return graphGet(rt); });
+  write("signal.set", [&rt, &graph](const Json& p, Client&) { return signalSet(rt, p, graph); });
+  reshape("signal.plug", [&rt](const Json& p, Client&) { return signalPlug(rt, p); });
+  reshape("signal.unplug", [&rt](const Json& p, Client&) { return signalUnplug(rt, p); });
+  write("command.call",
+        [&rt, &graph](const Json& p, Client& c) { return commandCall(rt, p, c, graph); });
+  t["command.call"].mayRead = true;  // read-only commands (Command::readOnly)
+  read("graph.get", [&rt, &graph](const Json&, Client&) { return graphGet(rt, graph); });
   read("graph.dot", [&rt](const Json&, Client&) {
     return Json{{"dot", rt.execute([](Graph& g) { return graphToDot(g.pool); })}};
   });
   read("signal.subscribe", subscribe);
   read("signal.unsubscribe", unsubscribe);
-  write("deployment.load", [&rt, &live, &options](const Json& p, Client&) {
+  reshape("deployment.load", [&rt, &live, &options](const Json& p, Client&) {
     return deploymentLoad(rt, live, p, options);
   });
   read("deployment.export",

@@ -60,6 +60,10 @@ bool boolParam(const Json& params, const char* name, bool fallback);
 struct Method {
   std::function<Json(const Json& params, Client& client)> run;
   bool write = false;  ///< needs the token
+  /// A write some calls of which only read (command.call of a read-only command): a client
+  /// without the token is let through where reads need none, and the method refuses it what
+  /// writes.
+  bool mayRead = false;
 };
 using MethodTable = std::map<std::string, Method>;
 

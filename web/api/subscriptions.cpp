@@ -50,8 +50,9 @@ struct Subscriptions::Entry {
   SignalSnapshot snapshot;
 };
 
-Subscriptions::Subscriptions(Runtime& runtime, const ApiOptions& options, WatchPool& pool)
-    : runtime_(runtime), options_(options), pool_(pool) {}
+Subscriptions::Subscriptions(Runtime& runtime, const ApiOptions& options, WatchPool& pool,
+                             const GraphVersion& graph)
+    : runtime_(runtime), options_(options), pool_(pool), graph_(graph), graphSeen_(graph.value()) {}
 
 Subscriptions::~Subscriptions() = default;
 
@@ -100,6 +101,13 @@ bool Subscriptions::empty() const {
 void Subscriptions::poll(std::int64_t nowNs,
                          std::vector<std::pair<std::int64_t, std::string>>& out) {
   const std::lock_guard<std::mutex> lock(mutex_);
+  const std::uint64_t version = graph_.value();
+  if (version != graphSeen_) {
+    graphSeen_ = version;
+    const Json n = {
+        {"jsonrpc", "2.0"}, {"method", "graph.changed"}, {"params", {{"version", version}}}};
+    out.emplace_back(kGraphChanged, toText(n));
+  }
   // Read now: a deployment.load may have changed it since the subscription was made.
   const double period = runtime_.status().period;
   for (const auto& e : entries_) {
