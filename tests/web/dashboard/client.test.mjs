@@ -115,3 +115,29 @@ test('the client reconnects after a server restart and re-creates its subscripti
   await until('updates after the restart', () => updates.length >= before + 3);
   assert.equal((await client.call('runtime.info')).deployment, 'pendulum');
 });
+
+test('graph.changed reaches every client, and a read-only command needs no token', async (t) => {
+  const {server, client} = await connected(t);
+  const reader = clientFor(server, '');
+  const ready = opened(reader);
+  reader.connect();
+  t.after(() => reader.close());
+  assert.deepEqual(await ready, {authenticated: false});
+  const versions = [];
+  reader.addEventListener('graph-changed', (e) => versions.push(e.detail.version));
+  const start = (await reader.call('graph.get')).version;
+  await client.call('signal.unplug', {signal: 'robot.force'});
+  await until('one graph.changed', () => versions.length >= 1);
+  assert.deepEqual(versions, [start + 1]);
+  await client.call('signal.plug', {from: 'controller.force', to: 'robot.force'});
+  await until('a second one', () => versions.length >= 2);
+  assert.deepEqual(versions, [start + 1, start + 2]);
+
+  assert.equal((await reader.call('command.call', {entity: 'robot', command: 'getCartMass'})).result, 1);
+  await assert.rejects(reader.call('command.call', {entity: 'robot', command: 'setCartMass', args: [2]}),
+      (error) => error.code === -32001 && /robot\.setCartMass/.test(error.message));
+  const commands = (await reader.call('entity.describe', {name: 'robot'})).commands;
+  assert.equal(commands.find((c) => c.name === 'getCartMass').read_only, true);
+  assert.equal(commands.find((c) => c.name === 'setCartMass').read_only, false);
+  assert.equal(versions.length, 2, 'reads and refused writes change no graph');
+});

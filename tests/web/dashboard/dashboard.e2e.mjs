@@ -189,6 +189,25 @@ test('the 3D view draws the robot and it moves', async () => {
   assert.deepEqual(errors, [], 'no console errors');
 });
 
+test('the page follows graph changes made by another client, as the server announces them', async () => {
+  const catalog = (fn, arg) => dashboard(fn, arg);
+  const nodes = await page.locator('.graph-canvas .node').count();
+  await rpc(server, 'entity.create', {name: 'extra_gain', type: 'GainAdaptive'});
+  await page.waitForSelector('.graph-canvas .node[data-name=extra_gain]', {state: 'attached', timeout: 5000});
+  await rpc(server, 'entity.delete', {name: 'extra_gain'});
+  await page.waitForFunction((n) => document.querySelectorAll('.graph-canvas .node').length === n, nodes, {timeout: 5000});
+  // A new op-point adds an output and no plug: only the graph's version tells the change.
+  const hasProbe = () => catalog(() => {
+    const d = window.sotDashboard.catalog.describe('dynamic');
+    const s = d && d.signals.find((x) => x.name === 'probe');
+    return s ? s.roles : null;
+  });
+  assert.equal(await hasProbe(), null);
+  await rpc(server, 'command.call', {entity: 'dynamic', command: 'createOpPoint', args: ['probe', 'waist']});
+  await until('the new op-point in the catalog', hasProbe, 5000, 50);
+  assert.deepEqual(await hasProbe(), ['pose'], 'declared a pose by its entity');
+});
+
 test('without the token the dashboard reads everything and the server refuses its writes', async () => {
   const context = await browser.newContext({viewport: {width: 1280, height: 800}});
   const viewer = await context.newPage();
@@ -210,7 +229,12 @@ test('without the token the dashboard reads everything and the server refuses it
   const refused = viewer.locator('.tune-row[data-signal="com.controlGain"] .status.error');
   await until('the refusal', async () => /needs the token/.test(await refused.textContent().catch(() => '')));
   assert.equal(await get('com.controlGain'), before);
-  assert.match(await viewer.textContent('#panel-view3d .overlay'), /needs the token/);
+  // The robot's model comes through read-only commands: the 3D view needs no token.
+  await until('the robot without the token', () => viewer.evaluate(() => window.sotDashboard.panels.view3d.robot !== null));
+  await viewer.waitForFunction(() => Number(document.querySelector('#panel-view3d').dataset.tick) > 0);
+  const picture = await viewer.evaluate(() => window.sotDashboard.panels.view3d.snapshot());
+  assert.ok(picture.nonBackground > 0.02, `${(picture.nonBackground * 100).toFixed(1)} % of the canvas is drawn`);
+  assert.match(await viewer.textContent('#panel-view3d .overlay'), /q from device\.state/);
   await viewer.screenshot({path: path.join(artifacts, 'read-only.png')});
   await context.close();
   assert.deepEqual(viewerErrors, []);

@@ -8,7 +8,8 @@ import {Series, align, toCsv} from '../../../web/dashboard/src/lib/series.js';
 import {isNonNegative, sliderRange, schemaFor} from '../../../web/dashboard/src/lib/ranges.js';
 import {fromHomogeneous, quaternionFromRpy, robotPose} from '../../../web/dashboard/src/lib/pose.js';
 import {graphKey, search, toElk} from '../../../web/dashboard/src/lib/graph_model.js';
-import {isTask, pushCandidates, stackRows, statusWords} from '../../../web/dashboard/src/lib/stack_model.js';
+import {errorNormSignal, pushCandidates, solverView, stackRows, statusWords} from '../../../web/dashboard/src/lib/stack_model.js';
+import {drawable} from '../../../web/dashboard/src/lib/view_model.js';
 
 test('series paths name a signal and an element', () => {
   assert.deepEqual(parseSeriesPath('dynamic.com[2]'), {signal: 'dynamic.com', index: [2]});
@@ -196,16 +197,74 @@ test('ELK lays the graph out in layers without overlaps', async () => {
   for (const e of laid.edges) assert.ok(e.sections && e.sections.length > 0, `edge ${e.id} is routed`);
 });
 
-test('stack rows join the list with the reports; tasks are told by their outputs', () => {
-  const rows = stackRows(['feet', 'hand'], {residuals: [0, 0.5], ranks: [6, 3], active: [0, 1]}, {hand: 0.2});
-  assert.deepEqual(rows[1], {name: 'hand', level: 2, errorNorm: 0.2, residual: 0.5, rank: 3, active: 1});
+// A solver as the SOT describes itself: roles and properties, no type name needed.
+const signal = (name, direction, roles = [], properties = {}, extra = {}) => ({name, direction, type: 'vector', time: 3, roles, properties, ...extra});
+const solver = {
+  name: 'sot', type: 'AnySolver', roles: ['solver'],
+  properties: {list_command: 'list', push_command: 'push', up_command: 'raise', accepts: 'velocity_task'},
+  signals: [
+    signal('control', 'out'),
+    signal('rk', 'out', ['level_report'], {label: 'rank'}),
+    signal('res', 'out', ['level_report'], {label: 'residual'}),
+    signal('flags', 'out', ['bitfield'], {bit0: 'a task is not met', bit2: 'the limits cannot be met', clear: 'all met'}),
+    signal('bounds', 'out', ['report'], {label: 'rows at a bound'}),
+    signal('rk', 'in', ['level_report']),
+  ],
+};
+
+test('a solver is read from its roles and properties', () => {
+  const v = solverView(solver);
+  assert.deepEqual(v.commands, {list: 'list', push: 'push', remove: null, up: 'raise', down: null});
+  assert.equal(v.accepts, 'velocity_task');
+  assert.deepEqual(v.levelReports, [{signal: 'rk', label: 'rank'}, {signal: 'res', label: 'residual'}], 'outputs only, in order');
+  assert.equal(v.status.signal, 'flags');
+  assert.deepEqual(v.reports, [{signal: 'bounds', label: 'rows at a bound'}]);
+  const bare = solverView({name: 's', signals: []});
+  assert.equal(bare.status, null);
+  assert.equal(bare.accepts, 'task');
+});
+
+test('stack rows join the list with the level reports; tasks are told by their roles', () => {
+  const rows = stackRows(['feet', 'hand'], [[6, 3], [0, 0.5], [1]], {hand: 0.2});
+  assert.deepEqual(rows[1], {name: 'hand', level: 2, errorNorm: 0.2, reports: [3, 0.5, null]});
   assert.equal(rows[0].errorNorm, null);
-  const out = (names) => ({signals: names.map((name) => ({name, direction: 'out'}))});
-  assert.ok(isTask(out(['jacobian', 'task'])));
-  assert.ok(isTask(out(['jacobian', 'taskMin', 'taskMax'])));
-  assert.ok(!isTask(out(['jacobian', 'taskMin'])));
-  const ds = [{name: 'a', ...out(['jacobian', 'task'])}, {name: 'b', ...out(['jacobian', 'task'])}, {name: 'c', ...out(['state'])}];
-  assert.deepEqual(pushCandidates(ds, ['a']), ['b']);
-  assert.equal(statusWords(0), 'every task met');
-  assert.equal(statusWords(5), 'a task is not met; the joint limits cannot be met');
+  assert.deepEqual(stackRows(['a'], [undefined], {})[0].reports, [null], 'no value yet');
+  const task = (name, roles) => ({name, roles, signals: [signal('e', 'out', ['error_norm'])]});
+  const ds = [task('a', ['velocity_task']), task('b', ['velocity_task']), task('c', ['task']), {name: 'd', signals: []}];
+  assert.deepEqual(pushCandidates(ds, ['a'], 'velocity_task'), ['b']);
+  assert.deepEqual(pushCandidates(ds, []), ['c'], 'the role "task" by default');
+  assert.equal(errorNormSignal(ds[0]), 'e');
+  assert.equal(errorNormSignal(ds[3]), null);
+  assert.equal(errorNormSignal(null), null);
+});
+
+test('a bitfield reads as the meanings of its set bits', () => {
+  const {properties} = solverView(solver).status;
+  assert.equal(statusWords(0, properties), 'all met');
+  assert.equal(statusWords(5, properties), 'a task is not met; the limits cannot be met');
+  assert.equal(statusWords(4, properties), 'the limits cannot be met');
+  assert.equal(statusWords(2, properties), 'status 2', 'a bit without a meaning');
+  assert.equal(statusWords(0, {}), 'no flag set');
+  const wide = {bit10: 'ten', bit1: 'one'};
+  assert.equal(statusWords(2 ** 10 + 2, wide), 'one; ten', 'in bit order');
+});
+
+test('the 3D view draws what the roles say', () => {
+  const s = (path, direction, type, roles, time = 5) => ({path, direction, type, roles, time});
+  const signals = [
+    s('dyn.hand', 'out', 'homogeneous', ['pose']),
+    s('dyn.unused', 'out', 'homogeneous', ['pose'], null),
+    s('dyn.com', 'out', 'vector', ['com']),
+    s('dyn.Jhand', 'out', 'matrix', []),
+    s('hand.reference', 'in', 'homogeneous', ['target'], null),
+    s('com_feature.reference', 'in', 'vector', ['target']),
+    s('other.pose', 'out', 'vector', ['pose']),
+    {path: 'old.server', direction: 'out', type: 'homogeneous', time: 1},
+  ];
+  assert.deepEqual(drawable(signals), [
+    {path: 'dyn.hand', kind: 'pose'},
+    {path: 'dyn.com', kind: 'com'},
+    {path: 'hand.reference', kind: 'target-frame'},
+    {path: 'com_feature.reference', kind: 'target-point'},
+  ]);
 });

@@ -87,10 +87,10 @@ function selectTab(name) {
   window.dispatchEvent(event);
 }
 
-// Notice graphs changed by other clients (deployment.load, entity.create) without a reload.
-setInterval(() => {
-  if (client.connected) catalog.refresh().catch(() => {});
-}, 2000);
+// The server tells every client when the graph changed (graph.changed), whoever changed it.
+client.addEventListener('graph-changed', () => {
+  catalog.refresh().catch((error) => log.add('error', `reloading the graph: ${error.message}`));
+});
 
 const panels = {
   graph: createGraphPanel($('panel-graph'), ctx),

@@ -1,6 +1,7 @@
 // The protocol client: JSON-RPC 2.0 over the WebSocket /api (docs/protocol.md). It reconnects by
 // itself, authenticates with the token after each connection, and re-creates the subscriptions,
-// so that panels hold one handle across server restarts.
+// so that panels hold one handle across server restarts. The server's graph.changed arrives as
+// the event 'graph-changed'.
 
 export class RpcError extends Error {
   constructor(method, error) {
@@ -20,6 +21,7 @@ export class TransportError extends Error {
 }
 
 const UPDATE = 'signal.update';
+const GRAPH_CHANGED = 'graph.changed';
 const kMaxInFlight = 12;
 const kMaxBatch = 256;
 
@@ -134,6 +136,9 @@ export class SotClient extends EventTarget {
 
   dispatch(m) {
     if (m.method === UPDATE) return this.update(m.params);
+    // Emitted as the event 'graph-changed' with {version}; other notifications are ignored.
+    if (m.method === GRAPH_CHANGED) return this.emit('graph-changed', m.params || {});
+    if (m.method !== undefined && m.id === undefined) return undefined;
     // An error the server could not tie to a request (id null: too many calls waiting, a
     // malformed message) answers the oldest one waiting, which the server reads first.
     const id = m.id === null && m.error ? this.pending.keys().next().value : m.id;

@@ -36,7 +36,8 @@ export function createInspector(root, ctx, onClose) {
     }
     if (run !== shows) return;
     root.dataset.entity = name;
-    root.append(el('button', {type: 'button', class: 'close', text: '×', title: 'close', onclick: onClose}), el('h2', {text: d.name}), el('div', {class: 'muted', text: d.type}),
+    root.append(el('button', {type: 'button', class: 'close', text: '×', title: 'close', onclick: onClose}), el('h2', {text: d.name}),
+        el('div', {class: 'muted', text: [d.type, ...(d.roles || [])].join(' · ')}),
         el('p', {class: 'doc', text: d.doc || ''}));
     const commands = el('div', {}, el('h3', {text: `Commands (${d.commands.length})`}), ...d.commands.map((c) => commandForm(d.name, c)));
     root.append(el('div', {class: 'columns'}, el('div', {}, el('h3', {text: `Signals (${d.signals.length})`}), signalTable(d)), commands));
@@ -54,8 +55,9 @@ export function createInspector(root, ctx, onClose) {
       cells.set(`${d.name}.${s.name}`, value);
       const never = s.status === 'computed' && s.time === null ? ' (never computed: nothing needs it)' : '';
       const status = s.source ? `${s.status} ← ${s.source}` : `${s.status}${never}`;
+      const roles = (s.roles || []).length ? ` · ${s.roles.join(', ')}` : '';
       body.append(el('tr', {'data-signal': s.name},
-          el('td', {class: 'sig'}, s.name, el('small', {text: `${s.direction} ${s.type} · ${status}`})), value));
+          el('td', {class: 'sig'}, s.name, el('small', {text: `${s.direction} ${s.type} · ${status}${roles}`})), value));
     }
     return el('table', {}, el('thead', {}, el('tr', {}, el('th', {text: 'signal'}), el('th', {text: 'value'}))), body);
   }
@@ -84,7 +86,8 @@ export function createInspector(root, ctx, onClose) {
     const inputs = c.args.map((type, i) => el('input', {type: 'text', placeholder: type, 'aria-label': `${c.name} argument ${i + 1} (${type})`, size: 10}));
     const result = el('div', {class: 'result'});
     const form = el('form', {}, el('strong', {text: c.name}), ...inputs,
-        el('button', {type: 'submit', text: 'Call'}), el('span', {class: 'muted', text: `→ ${c.returns}`}));
+        el('button', {type: 'submit', text: 'Call'}),
+        el('span', {class: 'muted', text: `→ ${c.returns}${c.read_only ? ' · read-only' : ''}`}));
     form.addEventListener('submit', async (e) => {
       e.preventDefault();
       result.className = 'result';
@@ -105,7 +108,7 @@ export function createInspector(root, ctx, onClose) {
         result.textContent = errorText(error);
       }
     });
-    return el('div', {class: 'command', 'data-command': c.name}, form, el('div', {class: 'muted', text: c.doc}), result);
+    return el('div', {class: 'command', 'data-command': c.name, 'data-read-only': c.read_only ? 'true' : null}, form, el('div', {class: 'muted', text: c.doc}), result);
   }
 
   return {show};

@@ -1,12 +1,15 @@
-// The 3D view: the robot of the first Dynamic entity, from its URDF (getUrdf), moving with the
-// q it is fed, its op-point frames, the CoM and its ground projection, and the features' targets.
-// It redraws only when a value or the camera changed.
+// The 3D view, from the roles entities and signals declare (docs/protocol.md, "Roles"): the robot
+// of the first entity with the role robot_model, from its URDF (the command its urdf_command
+// property names), moving with the q its configuration input is fed; every signal with the role
+// pose as a frame, com as the CoM with its ground projection, target as a fainter frame or a
+// point. It redraws only when a value or the camera changed.
 
 import * as THREE from 'three';
 import {OrbitControls} from 'three/addons/controls/OrbitControls.js';
 import URDFLoader from 'urdf-loader';
 import {el, errorText} from './dom.js';
 import {fromHomogeneous, robotPose} from '../lib/pose.js';
+import {drawable} from '../lib/view_model.js';
 
 const RATE_HZ = 30;
 const BACKGROUND = 0xf4f6f8;
@@ -29,6 +32,7 @@ export function createView3dPanel(root, ctx) {
   addStage(scene);
   const marks = new Marks(scene);
   let robot = null;
+  let urdfText = null;
   let jointNames = [];
   let subscription = null;
   let due = true;
@@ -66,33 +70,42 @@ export function createView3dPanel(root, ctx) {
     const run = ++loads;
     if (subscription) subscription.close();
     subscription = null;
-    const dynamic = ctx.catalog.ofType('Dynamic')[0];
-    if (!dynamic || !ctx.client.authenticated) {
+    const model = ctx.catalog.withRole('robot_model')[0];
+    const {urdf_command: urdfCommand, joint_names_command: namesCommand} = (model && model.properties) || {};
+    if (!model || !urdfCommand || !namesCommand) {
       setRobot(null);
+      urdfText = null;
       marks.clear();
-      overlay.textContent = dynamic ? '3D view: loading the robot (getUrdf) needs the token'
-                                    : '3D view: the graph has no Dynamic entity';
+      overlay.textContent = model ? `3D view: ${model.name} names no urdf_command and joint_names_command`
+                                  : '3D view: the graph has no robot model (an entity with the role robot_model)';
       return;
     }
     try {
+      // Both commands are read-only: no token needed where reads need none.
       const [urdf, names] = await ctx.client.batch([
-        {method: 'command.call', params: {entity: dynamic.name, command: 'getUrdf'}},
-        {method: 'command.call', params: {entity: dynamic.name, command: 'getJointNames'}},
+        {method: 'command.call', params: {entity: model.name, command: urdfCommand}},
+        {method: 'command.call', params: {entity: model.name, command: namesCommand}},
       ]);
       if (urdf.error) throw urdf.error;
       if (names.error) throw names.error;
       if (run !== loads) return;
-      setRobot(parseRobot(urdf.result.result, ctx.log));
+      // The graph changes more often than the robot: keep the model while its URDF is the same.
+      if (!robot || urdf.result.result !== urdfText) setRobot(parseRobot(urdf.result.result, ctx.log));
+      urdfText = urdf.result.result;
       jointNames = names.result.result;
     } catch (error) {
       overlay.textContent = `3D view: ${errorText(error)}`;
       return;
     }
-    const position = dynamic.signals.find((s) => s.name === 'position');
-    source = position && position.source ? position.source : `${dynamic.name}.position`;
-    const paths = marks.configure(ctx.catalog, dynamic);
+    const q = model.signals.find((s) => s.direction === 'in' && (s.roles || []).includes('configuration'));
+    if (!q) {
+      overlay.textContent = `3D view: ${model.name} has no input with the role configuration`;
+      return;
+    }
+    source = q.source || `${model.name}.${q.name}`;
+    const paths = marks.configure(ctx.catalog);
     subscription = ctx.client.subscribe([source, ...paths], RATE_HZ, onUpdate);
-    overlay.textContent = `${dynamic.name}: q from ${source}; ${marks.count()} frames and targets`;
+    overlay.textContent = `${model.name}: q from ${source}; ${marks.count()} frames, points and targets`;
   }
 
   function setRobot(next) {
@@ -142,9 +155,6 @@ export function createView3dPanel(root, ctx) {
   }
 
   ctx.catalog.addEventListener('change', () => load());
-  ctx.client.addEventListener('auth', () => {
-    if (ctx.client.authenticated && !robot) load();
-  });
   resize();
   requestAnimationFrame(frame);
   return {snapshot, get robot() { return robot; }, camera, controls};
@@ -184,8 +194,8 @@ function addStage(scene) {
   scene.add(new THREE.AxesHelper(0.3));
 }
 
-// Op-point frames (the Dynamic's homogeneous outputs), the CoM and its ground projection, and the
-// features' targets (homogeneous or 3-vector `reference` and `target` inputs).
+// What the signals' roles ask to draw: poses (4x4) as frames, the CoM (3) with its ground
+// projection, and targets, homogeneous as fainter frames, 3-vectors as points.
 class Marks {
   constructor(scene) {
     this.scene = scene;
@@ -204,21 +214,13 @@ class Marks {
     this.items.clear();
   }
 
-  configure(catalog, dynamic) {
+  configure(catalog) {
     this.clear();
-    for (const s of dynamic.signals) {
-      // An op-point nothing uses is never computed: it would sit at the origin as an identity.
-      if (s.direction === 'out' && s.type === 'homogeneous' && s.time !== null) this.add(`${dynamic.name}.${s.name}`, 'frame', axes(0.12, 1));
-    }
-    const com = dynamic.signals.find((s) => s.name === 'com');
-    if (com) this.add(`${dynamic.name}.com`, 'com', comMarker());
-    for (const d of catalog.descriptions) {
-      if (!d.type.startsWith('Feature')) continue;
-      for (const s of d.signals) {
-        if (s.direction !== 'in' || (s.name !== 'reference' && s.name !== 'target')) continue;
-        if (s.type === 'homogeneous') this.add(`${d.name}.${s.name}`, 'frame', axes(0.08, 0.45));
-        if (s.type === 'vector') this.add(`${d.name}.${s.name}`, 'point', sphere(0.02, 0x1a7f37));
-      }
+    for (const s of drawable(catalog.signals())) {
+      if (s.kind === 'pose') this.add(s.path, 'frame', axes(0.12, 1));
+      if (s.kind === 'com') this.add(s.path, 'com', comMarker());
+      if (s.kind === 'target-frame') this.add(s.path, 'frame', axes(0.08, 0.45));
+      if (s.kind === 'target-point') this.add(s.path, 'point', sphere(0.02, 0x1a7f37));
     }
     return [...this.items.keys()];
   }
