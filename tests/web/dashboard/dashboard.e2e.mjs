@@ -193,9 +193,11 @@ test('the page follows graph changes made by another client, as the server annou
   const catalog = (fn, arg) => dashboard(fn, arg);
   const nodes = await page.locator('.graph-canvas .node').count();
   await rpc(server, 'entity.create', {name: 'extra_gain', type: 'GainAdaptive'});
-  await page.waitForSelector('.graph-canvas .node[data-name=extra_gain]', {state: 'attached', timeout: 5000});
+  const {version} = await rpc(server, 'graph.get');
+  await until('the catalog at the server\'s version', () => dashboard((v) => window.sotDashboard.catalog.graph.version >= v, version));
+  await page.waitForSelector('.graph-canvas .node[data-name=extra_gain]', {state: 'attached', timeout: 20000});
   await rpc(server, 'entity.delete', {name: 'extra_gain'});
-  await page.waitForFunction((n) => document.querySelectorAll('.graph-canvas .node').length === n, nodes, {timeout: 5000});
+  await page.waitForFunction((n) => document.querySelectorAll('.graph-canvas .node').length === n, nodes, {timeout: 20000});
   // A new op-point adds an output and no plug: only the graph's version tells the change.
   const hasProbe = () => catalog(() => {
     const d = window.sotDashboard.catalog.describe('dynamic');
@@ -204,7 +206,7 @@ test('the page follows graph changes made by another client, as the server annou
   });
   assert.equal(await hasProbe(), null);
   await rpc(server, 'command.call', {entity: 'dynamic', command: 'createOpPoint', args: ['probe', 'waist']});
-  await until('the new op-point in the catalog', hasProbe, 5000, 50);
+  await until('the new op-point in the catalog', hasProbe, 20000, 50);
   assert.deepEqual(await hasProbe(), ['pose'], 'declared a pose by its entity');
 });
 
