@@ -15,6 +15,7 @@ add_library(sot_framework SHARED
   src/json_document.cpp
   src/log.cpp
   src/paths.cpp
+  src/metadata.cpp
   src/plugin.cpp
   src/plugin_loader.cpp
   src/pool.cpp

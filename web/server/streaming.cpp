@@ -19,11 +19,12 @@ void Peer::open(api::Dispatcher& dispatcher) {
 }
 
 bool Streamer::collect(Peer& peer, std::int64_t nowNs) {
-  if (!peer.subscriptions || peer.subscriptions->empty()) return false;
+  if (!peer.subscriptions) return false;
+  // Every client is polled: graph.changed goes to the unsubscribed too.
   updates_.clear();
   peer.subscriptions->poll(nowNs, updates_);
   for (auto& [id, text] : updates_) offer(peer, id, std::move(text));
-  return true;
+  return !peer.subscriptions->empty();
 }
 
 void Streamer::offer(Peer& peer, std::int64_t subscription, std::string text) {

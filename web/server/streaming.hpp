@@ -47,8 +47,8 @@ class Streamer {
  public:
   explicit Streamer(StreamLimits limits) : limits_(limits) {}
 
-  /// Polls the peer's subscriptions due at `nowNs` into its pending updates. Returns whether it
-  /// has any subscription.
+  /// Polls the peer's subscriptions due at `nowNs` (and graph.changed, which every client gets)
+  /// into its pending updates. Returns whether it has any subscription.
   bool collect(Peer& peer, std::int64_t nowNs);
   /// Keeps `text` as the newest update of `subscription`, counting the unsent one it replaces.
   void offer(Peer& peer, std::int64_t subscription, std::string text);
