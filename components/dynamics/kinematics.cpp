@@ -10,12 +10,10 @@ void pointColumns(const RobotModel& model, const KinematicsData& data, BodyIndex
                   const Eigen::Vector3d& p, Eigen::Ref<Eigen::MatrixXd> J) {
   for (BodyIndex b = body; b != kNone; b = model.bodies[b].parent) {
     const Body& bb = model.bodies[b];
-    std::visit(
-        [&](const auto& joint) {
-          constexpr int n = std::decay_t<decltype(joint)>::kNv;
-          if constexpr (n > 0) J.middleCols<n>(bb.idx) += joint.worldColumns(data.bodyPose[b], p);
-        },
-        bb.motion);
+    robotics::visitJoint(bb.motion, [&](const auto& joint) {
+      constexpr int n = std::decay_t<decltype(joint)>::kNv;
+      if constexpr (n > 0) J.middleCols<n>(bb.idx) += joint.worldColumns(data.bodyPose[b], p);
+    });
   }
 }
 
@@ -31,7 +29,8 @@ void forwardKinematics(const RobotModel& model, KinematicsData& data, const Eige
   for (std::size_t i = 0; i < model.bodies.size(); ++i) {
     const Body& b = model.bodies[i];
     Eigen::Isometry3d& t = data.relative[i];
-    std::visit([&](const auto& joint) { joint.calc(b.placement, q.data() + b.idx, t); }, b.motion);
+    robotics::visitJoint(b.motion,
+                         [&](const auto& joint) { joint.calc(b.placement, q.data() + b.idx, t); });
     data.bodyPose[i] = b.parent == kNone ? t : data.bodyPose[b.parent] * t;
   }
 }
@@ -84,15 +83,13 @@ void comJacobian(const RobotModel& model, KinematicsData& data, Eigen::Ref<Eigen
     if (data.subtreeMass[i] <= 0) continue;
     const double share = data.subtreeMass[i] / model.movingMass;
     const Eigen::Vector3d c = data.subtreeMoment[i] / data.subtreeMass[i];
-    std::visit(
-        [&](const auto& joint) {
-          constexpr int k = std::decay_t<decltype(joint)>::kNv;
-          if constexpr (k > 0) {
-            J.middleCols<k>(b.idx) =
-                share * joint.worldColumns(data.bodyPose[i], c).template topRows<3>();
-          }
-        },
-        b.motion);
+    robotics::visitJoint(b.motion, [&](const auto& joint) {
+      constexpr int k = std::decay_t<decltype(joint)>::kNv;
+      if constexpr (k > 0) {
+        J.middleCols<k>(b.idx) =
+            share * joint.worldColumns(data.bodyPose[i], c).template topRows<3>();
+      }
+    });
   }
 }
 

@@ -15,7 +15,8 @@ constexpr int nvOf = std::decay_t<Joint>::kNv;
 
 /// The joint's motion for velocities v: S v.
 Vector6d jointMotion(const Body& b, const Eigen::VectorXd& v) {
-  return std::visit([&](const auto& joint) { return joint.motion(v.data() + b.idx); }, b.motion);
+  return robotics::visitJoint(b.motion,
+                              [&](const auto& joint) { return joint.motion(v.data() + b.idx); });
 }
 
 /// Gravity as an upward acceleration of the world frame.
@@ -75,13 +76,11 @@ void rnea(const RobotModel& model, DynamicsData& data, const Eigen::VectorXd& v,
   }
   for (std::size_t i = model.bodies.size(); i-- > 0;) {
     const Body& b = model.bodies[i];
-    std::visit(
-        [&](const auto& joint) {
-          constexpr int n = nvOf<decltype(joint)>;
-          if constexpr (n > 0)
-            tau.segment<n>(b.idx).noalias() = joint.subspace().transpose() * data.f[i];
-        },
-        b.motion);
+    robotics::visitJoint(b.motion, [&](const auto& joint) {
+      constexpr int n = nvOf<decltype(joint)>;
+      if constexpr (n > 0)
+        tau.segment<n>(b.idx).noalias() = joint.subspace().transpose() * data.f[i];
+    });
     if (b.parent != kNone) data.f[b.parent] += forceToParent(data.kin.relative[i], data.f[i]);
   }
 }
@@ -128,7 +127,8 @@ void abaInertias(const RobotModel& model, DynamicsData& data, const Eigen::Vecto
     const Body& b = model.bodies[i];
     Matrix6d ia = data.articulated[i];
     Vector6d pa = data.bias[i];
-    std::visit([&](const auto& joint) { abaProject(joint, b, i, data, tau, ia, pa); }, b.motion);
+    robotics::visitJoint(b.motion,
+                         [&](const auto& joint) { abaProject(joint, b, i, data, tau, ia, pa); });
     if (b.parent == kNone) continue;
     data.articulated[b.parent].noalias() += data.X[i].transpose() * ia * data.X[i];
     data.bias[b.parent].noalias() += data.X[i].transpose() * pa;
@@ -146,17 +146,15 @@ void aba(const RobotModel& model, DynamicsData& data, const Eigen::VectorXd& v,
     const Body& b = model.bodies[i];
     const Vector6d& ap = b.parent == kNone ? worldAcc : data.a[b.parent];
     data.a[i] = data.X[i] * ap + data.c[i];
-    std::visit(
-        [&](const auto& joint) {
-          constexpr int n = nvOf<decltype(joint)>;
-          if constexpr (n > 0) {
-            a.segment<n>(b.idx) =
-                data.Dinv[i].topLeftCorner<n, n>() *
-                (data.u[i].head<n>() - data.U[i].leftCols<n>().transpose() * data.a[i]);
-            data.a[i] += joint.subspace() * a.segment<n>(b.idx);
-          }
-        },
-        b.motion);
+    robotics::visitJoint(b.motion, [&](const auto& joint) {
+      constexpr int n = nvOf<decltype(joint)>;
+      if constexpr (n > 0) {
+        a.segment<n>(b.idx) =
+            data.Dinv[i].topLeftCorner<n, n>() *
+            (data.u[i].head<n>() - data.U[i].leftCols<n>().transpose() * data.a[i]);
+        data.a[i] += joint.subspace() * a.segment<n>(b.idx);
+      }
+    });
   }
 }
 
@@ -208,17 +206,15 @@ void centroidalMatrix(const RobotModel& model, DynamicsData& data, Eigen::Ref<Ei
   const Eigen::Vector3d c = centerOfMass(model, data.kin);
   for (std::size_t i = 0; i < model.bodies.size(); ++i) {
     const Body& b = model.bodies[i];
-    std::visit(
-        [&](const auto& joint) {
-          constexpr int n = nvOf<decltype(joint)>;
-          if constexpr (n > 0) {
-            const robotics::Subspace<n> S = joint.subspace();
-            for (int k = 0; k < n; ++k) {
-              A.col(b.idx + k) = worldWrench(data.kin.bodyPose[i], data.composite[i] * S.col(k), c);
-            }
-          }
-        },
-        b.motion);
+    robotics::visitJoint(b.motion, [&](const auto& joint) {
+      constexpr int n = nvOf<decltype(joint)>;
+      if constexpr (n > 0) {
+        const robotics::Subspace<n> S = joint.subspace();
+        for (int k = 0; k < n; ++k) {
+          A.col(b.idx + k) = worldWrench(data.kin.bodyPose[i], data.composite[i] * S.col(k), c);
+        }
+      }
+    });
   }
 }
 
@@ -228,15 +224,13 @@ namespace {
 /// in j: rows of M at j's coordinates in `column`, and their mirror.
 void massEntries(const Body& b, const Vector6d& F, Eigen::Index column,
                  Eigen::Ref<Eigen::MatrixXd> M) {
-  std::visit(
-      [&](const auto& joint) {
-        constexpr int n = nvOf<decltype(joint)>;
-        if constexpr (n > 0) {
-          M.block<n, 1>(b.idx, column).noalias() = joint.subspace().transpose() * F;
-          M.block<1, n>(column, b.idx) = M.block<n, 1>(b.idx, column).transpose();
-        }
-      },
-      b.motion);
+  robotics::visitJoint(b.motion, [&](const auto& joint) {
+    constexpr int n = nvOf<decltype(joint)>;
+    if constexpr (n > 0) {
+      M.block<n, 1>(b.idx, column).noalias() = joint.subspace().transpose() * F;
+      M.block<1, n>(column, b.idx) = M.block<n, 1>(b.idx, column).transpose();
+    }
+  });
 }
 
 }  // namespace
@@ -246,25 +240,23 @@ void crba(const RobotModel& model, DynamicsData& data, Eigen::Ref<Eigen::MatrixX
   compositeInertias(model, data);
   for (std::size_t i = model.bodies.size(); i-- > 0;) {
     const Body& b = model.bodies[i];
-    std::visit(
-        [&](const auto& joint) {
-          constexpr int n = nvOf<decltype(joint)>;
-          if constexpr (n > 0) {
-            const robotics::Subspace<n> S = joint.subspace();
-            for (int k = 0; k < n; ++k) {
-              // F: the subtree's force for unit motion of this coordinate, carried up the chain.
-              Vector6d F = data.composite[i] * S.col(k);
-              const Eigen::Index column = b.idx + k;
-              M.block<n, 1>(b.idx, column).noalias() = S.transpose() * F;
-              for (std::size_t j = i; model.bodies[j].parent != kNone;) {
-                F = forceToParent(data.kin.relative[j], F);
-                j = model.bodies[j].parent;
-                massEntries(model.bodies[j], F, column, M);
-              }
-            }
+    robotics::visitJoint(b.motion, [&](const auto& joint) {
+      constexpr int n = nvOf<decltype(joint)>;
+      if constexpr (n > 0) {
+        const robotics::Subspace<n> S = joint.subspace();
+        for (int k = 0; k < n; ++k) {
+          // F: the subtree's force for unit motion of this coordinate, carried up the chain.
+          Vector6d F = data.composite[i] * S.col(k);
+          const Eigen::Index column = b.idx + k;
+          M.block<n, 1>(b.idx, column).noalias() = S.transpose() * F;
+          for (std::size_t j = i; model.bodies[j].parent != kNone;) {
+            F = forceToParent(data.kin.relative[j], F);
+            j = model.bodies[j].parent;
+            massEntries(model.bodies[j], F, column, M);
           }
-        },
-        b.motion);
+        }
+      }
+    });
   }
 }
 

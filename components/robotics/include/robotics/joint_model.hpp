@@ -1,5 +1,6 @@
 #pragma once
 
+#include <cmath>
 #include <robotics/lie.hpp>
 #include <variant>
 
@@ -26,46 +27,70 @@ struct JointFixed {
   void difference(const double* /*q0*/, const double* /*q1*/, double* /*v*/) const {}
 };
 
-/// Turns about a unit axis of the joint frame; q is the angle (rad).
+/// Turns about a unit axis of the joint frame; q is the angle (rad): one sincos and a 3 x 3
+/// product per calc.
 struct JointRevolute {
   static constexpr int kNv = 1;
-  Vector3 axis = Vector3::UnitZ();
+
+  JointRevolute() : JointRevolute(Vector3::UnitZ()) {}
+  explicit JointRevolute(const Vector3& unitAxis) : axis(unitAxis) {
+    subspace_ << Vector3::Zero(), unitAxis;
+  }
 
   void calc(const Pose& placement, const double* q, Pose& relative) const {
+    // Rodrigues with a unit axis: R = cos q I + sin q [a]x + (1 - cos q) a a^T.
+    const double c = std::cos(q[0]), s = std::sin(q[0]);
+    Matrix3 r = (1.0 - c) * (axis * axis.transpose()) + s * skew(axis);
+    r.diagonal().array() += c;
     relative.translation() = placement.translation();
-    relative.linear().noalias() = placement.linear() * expSO3(axis * q[0]);
+    relative.linear().noalias() = placement.linear() * r;
   }
-  Subspace<1> subspace() const { return (Subspace<1>() << Vector3::Zero(), axis).finished(); }
-  Vector6 motion(const double* v) const {
-    return (Vector6() << Vector3::Zero(), axis * v[0]).finished();
-  }
+  const Subspace<1>& subspace() const { return subspace_; }
+  Vector6 motion(const double* v) const { return subspace_ * v[0]; }
   /// [linear velocity of `point`; angular velocity] in world axes, per unit of v.
   Subspace<1> worldColumns(const Pose& body, const Vector3& point) const {
-    const Vector3 a = body.linear() * axis;
-    return (Subspace<1>() << a.cross(point - body.translation()), a).finished();
+    Subspace<1> c;
+    c.tail<3>().noalias() = body.linear() * axis;
+    c.head<3>() = c.tail<3>().cross(point - body.translation());
+    return c;
   }
   void integrate(double* q, const double* v, double dt) const { q[0] += v[0] * dt; }
   void difference(const double* q0, const double* q1, double* v) const { v[0] = q1[0] - q0[0]; }
+
+  Vector3 axis;
+
+ private:
+  Subspace<1> subspace_;
 };
 
 /// Slides along a unit axis of the joint frame; q is the displacement (m).
 struct JointPrismatic {
   static constexpr int kNv = 1;
-  Vector3 axis = Vector3::UnitX();
+
+  JointPrismatic() : JointPrismatic(Vector3::UnitX()) {}
+  explicit JointPrismatic(const Vector3& unitAxis) : axis(unitAxis) {
+    subspace_ << unitAxis, Vector3::Zero();
+  }
 
   void calc(const Pose& placement, const double* q, Pose& relative) const {
     relative.linear() = placement.linear();
     relative.translation() = placement.translation() + placement.linear() * (axis * q[0]);
   }
-  Subspace<1> subspace() const { return (Subspace<1>() << axis, Vector3::Zero()).finished(); }
-  Vector6 motion(const double* v) const {
-    return (Vector6() << axis * v[0], Vector3::Zero()).finished();
-  }
+  const Subspace<1>& subspace() const { return subspace_; }
+  Vector6 motion(const double* v) const { return subspace_ * v[0]; }
   Subspace<1> worldColumns(const Pose& body, const Vector3& /*point*/) const {
-    return (Subspace<1>() << body.linear() * axis, Vector3::Zero()).finished();
+    Subspace<1> c;
+    c.head<3>().noalias() = body.linear() * axis;
+    c.tail<3>().setZero();
+    return c;
   }
   void integrate(double* q, const double* v, double dt) const { q[0] += v[0] * dt; }
   void difference(const double* q0, const double* q1, double* v) const { v[0] = q1[0] - q0[0]; }
+
+  Vector3 axis;
+
+ private:
+  Subspace<1> subspace_;
 };
 
 /// The floating base: q = (x, y, z, roll, pitch, yaw) in the world, v = the body twist
@@ -99,6 +124,22 @@ struct JointFreeFlyer {
 };
 
 using JointModel = std::variant<JointFixed, JointRevolute, JointPrismatic, JointFreeFlyer>;
+
+/// Calls f with the joint model's alternative. A switch rather than std::visit, whose table of
+/// function pointers GCC does not inline: the algorithms visit a joint per body and ancestor.
+template <class F>
+decltype(auto) visitJoint(const JointModel& j, F&& f) {
+  switch (j.index()) {
+    case 1:
+      return f(*std::get_if<JointRevolute>(&j));
+    case 2:
+      return f(*std::get_if<JointPrismatic>(&j));
+    case 3:
+      return f(*std::get_if<JointFreeFlyer>(&j));
+    default:
+      return f(*std::get_if<JointFixed>(&j));
+  }
+}
 
 /// The number of coordinates of a joint model.
 inline int jointNv(const JointModel& j) {
