@@ -9,6 +9,7 @@ add_library(sot_framework SHARED
   src/command.cpp
   src/entity.cpp
   src/error.cpp
+  src/fault.cpp
   src/factory.cpp
   src/graph.cpp
   src/json.cpp
@@ -19,6 +20,7 @@ add_library(sot_framework SHARED
   src/pool.cpp
   src/scheduler.cpp
   src/signal.cpp
+  src/validation.cpp
   src/value.cpp
   src/runtime.cpp
   src/runtime_loop.cpp

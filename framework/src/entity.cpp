@@ -1,6 +1,8 @@
 #include "sot/entity.hpp"
 
 #include <algorithm>
+#include <cstdarg>
+#include <cstdio>
 #include <sstream>
 
 #include "sot/error.hpp"
@@ -78,8 +80,32 @@ Value Entity::call(const std::string& command, const ValueList& args) {
   return it->second.call(name_, args);
 }
 
+void Entity::reportFault(const SignalBase* signal, ErrorCode code, const char* format,
+                         ...) noexcept {
+  Fault f;
+  f.code = code;
+  std::snprintf(f.entity.data(), f.entity.size(), "%s", name_.c_str());
+  if (signal != nullptr)
+    std::snprintf(f.signal.data(), f.signal.size(), "%s", signal->name().c_str());
+  va_list args;
+  va_start(args, format);
+  std::vsnprintf(f.message.data(), f.message.size(), format, args);
+  va_end(args);
+  // An empty message would read as "no fault".
+  if (f.message[0] == '\0') std::snprintf(f.message.data(), f.message.size(), "fault");
+  if (FaultSink* sink = FaultScope::current()) {
+    sink->onFault(*this, f);
+  } else {
+    latchFault(f);
+  }
+}
+
+void Entity::latchFault(const Fault& fault) noexcept {
+  if (fault_.empty()) fault_ = fault;
+}
+
 EntityInfo Entity::describe() const {
-  EntityInfo info{name_, type_, doc_, {}, {}};
+  EntityInfo info{name_, type_, doc_, {}, {}, fault_};
   for (const SignalBase* s : signals_) {
     std::string source = s->source() ? s->source()->fullName() : std::string();
     info.signals.push_back({s->name(), s->direction(), s->type(), s->status(), source, s->time()});

@@ -190,11 +190,18 @@ json toJson(const EntityInfo& info) {
     commands.push_back(
         {{"name", c.name}, {"doc", c.doc}, {"args", args}, {"returns", typeName(c.returns)}});
   }
-  return {{"name", info.name},
-          {"type", info.type},
-          {"doc", info.doc},
-          {"signals", signals},
-          {"commands", commands}};
+  return {{"name", info.name},  {"type", info.type},    {"doc", info.doc},
+          {"signals", signals}, {"commands", commands}, {"fault", toJson(info.fault)}};
+}
+
+json toJson(const Fault& fault) {
+  if (fault.empty()) return nullptr;
+  return {{"code", errorCodeName(fault.code)},
+          {"message", std::string(fault.message.data())},
+          {"entity", fault.entity[0] != '\0' ? json(fault.entity.data()) : json(nullptr)},
+          {"signal", fault.signal[0] != '\0' ? json(fault.signal.data()) : json(nullptr)},
+          {"tick", fault.tick == kNever ? json(nullptr) : json(fault.tick)},
+          {"text", faultText(fault)}};
 }
 
 json graphToJson(const Pool& pool) {

@@ -27,7 +27,7 @@ const char* runStateName(RunState state) {
 /// state, applied by the thread that runs the graph like any other request.
 class Runtime::ControlRequest final : public Request {
  public:
-  enum class Op { Pause, Resume, Step, ClearFault, Replace };
+  enum class Op { Pause, Resume, Step, ClearFault, Replace, Reset };
   ControlRequest(Runtime& runtime, Op op) : runtime_(runtime), op_(op) {}
   void apply(Graph& graph) noexcept override;
 
@@ -36,9 +36,13 @@ class Runtime::ControlRequest final : public Request {
   bool ok = false;          ///< applied with an effect (a loop thread runs, in the right state)
   std::unique_ptr<Graph> graph;  ///< Replace: the new graph in, the old one out
   Handover handover;             ///< Replace: run on both graphs just before the swap
+  std::string error;             ///< Reset: what the first entity's reset() threw
+  ErrorCode errorCode = ErrorCode::Internal;
 
  private:
   void setState(RunState state) noexcept;
+  void replace() noexcept;
+  void reset(Graph& graph) noexcept;
 
   Runtime& runtime_;
   Op op_;
@@ -54,7 +58,7 @@ void Runtime::ControlRequest::setState(RunState state) noexcept {
               static_cast<long long>(rt.tick_));
 }
 
-void Runtime::ControlRequest::apply(Graph&) noexcept {
+void Runtime::ControlRequest::apply(Graph& current) noexcept {
   Runtime& rt = runtime_;
   switch (op_) {
     case Op::Pause:
@@ -66,33 +70,67 @@ void Runtime::ControlRequest::apply(Graph&) noexcept {
     case Op::Step:
       ok = rt.driver_.load(std::memory_order_relaxed) == Driver::Thread &&
            rt.state_ == RunState::Paused;
-      if (ok && !rt.faulted_) rt.stepsLeft_ += steps;
+      if (ok) rt.stepsLeft_ += steps;
       target = rt.tick_ + rt.stepsLeft_;
       break;
     case Op::ClearFault:
       rt.clearFaultNow();
       ok = true;
       break;
-    case Op::Replace: {
-      // The hand-over is the caller's code: a throw must not escape this noexcept request.
-      try {
-        if (handover) handover(*rt.graph_, *graph);
-      } catch (...) {
-        rt.log_.log(LogLevel::Warning, rt.tick_, "graph hand-over threw; state not carried over");
-      }
-      std::unique_ptr<Graph> old = std::move(rt.graph_);
-      rt.setGraph(std::move(graph));
-      // No watch may keep a pointer into `old`, which the caller destroys: look them all up
-      // in the new graph now, and publish what they find there.
-      rt.watchesStale_ = true;
-      if (!rt.watches_.empty()) rt.publishWatches();
-      rt.log_.log(LogLevel::Info, rt.tick_, "graph '%s' replaces '%s' at tick %lld",
-                  rt.graph_->name.c_str(), old->name.c_str(), static_cast<long long>(rt.tick_));
-      graph = std::move(old);
-      ok = true;
+    case Op::Replace:
+      replace();
       break;
+    case Op::Reset:
+      reset(current);
+      break;
+  }
+}
+
+void Runtime::ControlRequest::replace() noexcept {
+  Runtime& rt = runtime_;
+  // The hand-over is the caller's code: a throw must not escape this noexcept request.
+  try {
+    if (handover) handover(*rt.graph_, *graph);
+  } catch (...) {
+    rt.log_.log(LogLevel::Warning, rt.tick_, "graph hand-over threw; state not carried over");
+  }
+  // A started loop goes on with the new graph: its entities stop and start as the loop would.
+  const bool started = rt.driver_.load(std::memory_order_relaxed) != Driver::None;
+  if (started) rt.lifecycle(false);
+  std::unique_ptr<Graph> old = std::move(rt.graph_);
+  rt.setGraph(std::move(graph));
+  if (started) rt.lifecycle(true);
+  // No watch may keep a pointer into `old`, which the caller destroys: look them all up
+  // in the new graph now, and publish what they find there.
+  rt.watchesStale_ = true;
+  if (!rt.watches_.empty()) rt.publishWatches();
+  rt.log_.log(LogLevel::Info, rt.tick_, "graph '%s' replaces '%s' at tick %lld",
+              rt.graph_->name.c_str(), old->name.c_str(), static_cast<long long>(rt.tick_));
+  graph = std::move(old);
+  ok = true;
+}
+
+void Runtime::ControlRequest::reset(Graph& graph) noexcept {
+  Runtime& rt = runtime_;
+  ok = rt.state_ != RunState::Running;
+  if (!ok) return;
+  for (Entity* e : graph.pool.entities()) {
+    try {
+      e->reset();
+    } catch (const std::exception& err) {
+      if (!error.empty()) continue;
+      const auto* sotError = dynamic_cast<const Error*>(&err);
+      errorCode = sotError != nullptr ? sotError->code() : ErrorCode::Internal;
+      try {
+        error = "entity " + e->name() + ": reset: " + err.what();
+      } catch (...) {
+        error = "reset failed";
+      }
     }
   }
+  if (!rt.watches_.empty()) rt.publishWatches();
+  rt.log_.log(LogLevel::Info, rt.tick_, "entities reset at tick %lld",
+              static_cast<long long>(rt.tick_));
 }
 
 namespace {
@@ -214,6 +252,7 @@ struct Runtime::BatchScope {
     rt.driver_.store(Driver::Batch, std::memory_order_relaxed);
     rt.owner_.store(std::this_thread::get_id(), std::memory_order_relaxed);
     rt.state_ = RunState::Running;
+    rt.lifecycle(true);
     rt.publish();
   }
   BatchScope(const BatchScope&) = delete;
@@ -223,6 +262,7 @@ struct Runtime::BatchScope {
     std::lock_guard<std::mutex> lock(rt.control_);
     // Requests queued after the last tick: nobody can queue more while control_ is held.
     rt.drainRequests();
+    rt.lifecycle(false);
     rt.state_ = RunState::Stopped;
     rt.publish();
     rt.owner_.store(std::thread::id(), std::memory_order_relaxed);
@@ -239,15 +279,15 @@ bool Runtime::runBatch(std::int64_t n,
   BatchScope scope(*this);
   const bool wall = options_.batchTiming != BatchTiming::None;
   const bool cpu = options_.batchTiming == BatchTiming::WallAndCpu;
+  bool clean = !faulted_;
   for (std::int64_t i = 0; i < n; ++i) {
     drainRequests();
-    if (faulted_) break;
     computeTick(wall, cpu);
     publish();
-    if (faulted_) break;
+    clean = clean && !faulted_;
     if (afterTick) afterTick(*graph_, tick_ - 1);
   }
-  return !faulted_;
+  return clean;
 }
 
 bool Runtime::post(Request& request) {
@@ -305,6 +345,15 @@ bool Runtime::clearFault() {
   return true;
 }
 
+void Runtime::reset() {
+  ControlRequest request(*this, ControlRequest::Op::Reset);
+  submit(request, "reset");
+  if (!request.ok) {
+    throw Error(ErrorCode::Busy, "Runtime::reset: the loop is running: pause it first");
+  }
+  if (!request.error.empty()) throw Error(request.errorCode, request.error);
+}
+
 std::int64_t Runtime::step(std::int64_t n) {
   if (n < 1) {
     throw Error(ErrorCode::InvalidArgument,
@@ -325,7 +374,7 @@ std::int64_t Runtime::step(std::int64_t n) {
   const auto pause = std::chrono::duration<double>(options_.pollSeconds);
   for (;;) {
     const RuntimeStatus s = status();
-    if (s.tick >= request.target || s.faulted || s.state != RunState::Paused) return s.tick;
+    if (s.tick >= request.target || s.state != RunState::Paused) return s.tick;
     std::this_thread::sleep_for(pause);
   }
 }

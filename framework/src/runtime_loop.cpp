@@ -11,6 +11,7 @@
 #include <cstdio>
 #include <ctime>
 
+#include "sot/error.hpp"
 #include "sot/runtime.hpp"
 
 namespace sot {
@@ -78,13 +79,14 @@ void Runtime::computeTick(bool wall, bool cpu) noexcept {
   // CPU time is read inside the wall-time interval: per tick, cpu <= wall.
   const std::int64_t w0 = wall ? nowNs(CLOCK_MONOTONIC) : 0;
   const std::int64_t c0 = cpu ? nowNs(CLOCK_THREAD_CPUTIME_ID) : 0;
-  const bool ok = graph_->scheduler.tick(tick_, period_);
+  // While a fault is latched the clock goes on: the tick is the entities' safe actions.
+  if (faulted_) {
+    graph_->scheduler.safeTick(tick_, period_);
+  } else if (!graph_->scheduler.tick(tick_, period_)) {
+    latchFault(graph_->scheduler.lastFault());
+  }
   const std::int64_t c1 = cpu ? nowNs(CLOCK_THREAD_CPUTIME_ID) : 0;
   const std::int64_t w1 = wall ? nowNs(CLOCK_MONOTONIC) : 0;
-  if (!ok) {
-    latchFault();
-    return;
-  }
   if (cpu) stats_.recordCpu(elapsed(c0, c1));
   if (wall) stats_.recordWall(elapsed(w0, w1));
   ++tick_;
@@ -95,14 +97,17 @@ void Runtime::computeTick(bool wall, bool cpu) noexcept {
   if (wall) stats_.recordPublish(elapsed(w1, nowNs(CLOCK_MONOTONIC)));
 }
 
-void Runtime::latchFault() noexcept {
+void Runtime::latchFault(const Fault& fault) noexcept {
   faulted_ = true;
-  stepsLeft_ = 0;
-  // The scheduler formatted the message into its fixed buffer; copy it, do not allocate.
-  std::snprintf(shadow_.fault.data(), shadow_.fault.size(), "%s", graph_->scheduler.fault());
+  // Copied into the status's fixed buffer: nothing allocated.
+  shadow_.fault = fault;
+  if (shadow_.fault.empty()) std::snprintf(shadow_.fault.message.data(), 8, "fault");
+  ++shadow_.faults;
   faultChanged_ = true;
-  log_.log(LogLevel::Error, tick_, "fault at tick %lld, ticks stop until clearFault(): %s",
-           static_cast<long long>(tick_), shadow_.fault.data());
+  std::array<char, 2 * Fault::kNameSize + Fault::kMessageSize + 16> text{};
+  log_.log(LogLevel::Error, tick_,
+           "fault at tick %lld, safe actions until clearFault() (the clock goes on): %s",
+           static_cast<long long>(tick_), formatFault(shadow_.fault, text.data(), text.size()));
 }
 
 void Runtime::clearFaultNow() noexcept {
@@ -111,8 +116,33 @@ void Runtime::clearFaultNow() noexcept {
     log_.log(LogLevel::Info, tick_, "fault cleared at tick %lld", static_cast<long long>(tick_));
   }
   faulted_ = false;
-  shadow_.fault[0] = '\0';
+  shadow_.fault = Fault();
   faultChanged_ = true;
+}
+
+void Runtime::lifecycle(bool start) noexcept {
+  for (Entity* e : graph_->pool.entities()) {
+    try {
+      if (start) {
+        e->onStart();
+      } else {
+        e->onStop();
+      }
+    } catch (const std::exception& err) {
+      const auto* error = dynamic_cast<const Error*>(&err);
+      log_.log(LogLevel::Error, tick_, "entity %s: %s threw: %s", e->name().c_str(),
+               start ? "onStart" : "onStop", err.what());
+      if (faulted_) continue;
+      Fault f;
+      f.code = error != nullptr ? error->code() : ErrorCode::Internal;
+      f.tick = tick_;
+      std::snprintf(f.entity.data(), f.entity.size(), "%s", e->name().c_str());
+      std::snprintf(f.message.data(), f.message.size(), "%s: %s", start ? "onStart" : "onStop",
+                    err.what());
+      e->latchFault(f);
+      latchFault(f);
+    }
+  }
 }
 
 void Runtime::advanceBoundary() noexcept {
@@ -169,6 +199,7 @@ void Runtime::loopMain() noexcept {
   lastOverrunLog_ = -1;
   shadow_.boundary = 0;
   shadow_.boundaryNs = nowNs(CLOCK_MONOTONIC);
+  lifecycle(true);
   publish();
   log_.log(LogLevel::Info, tick_, "loop started %s at tick %lld, period %lld us",
            runStateName(state_), static_cast<long long>(tick_),
@@ -178,11 +209,12 @@ void Runtime::loopMain() noexcept {
     const bool stopping = stopRequested_.load(std::memory_order_acquire);
     drainRequests();
     if (stopping) break;
-    if (!faulted_ && (state_ == RunState::Running || stepsLeft_ > 0)) computeTick(true, true);
+    if (state_ == RunState::Running || stepsLeft_ > 0) computeTick(true, true);
     advanceBoundary();
     publish();
     sleepUntil(shadow_.boundaryNs);
   }
+  lifecycle(false);
   state_ = RunState::Stopped;
   stepsLeft_ = 0;
   publish();

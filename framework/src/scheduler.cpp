@@ -67,36 +67,80 @@ void Scheduler::compile() {
       SignalBase* s = e ? e->findSignal(name.substr(dot + 1)) : nullptr;
       if (s != nullptr) visit(s, path);
     }
+    const std::vector<ValidationIssue> issues = validate();
+    if (!issues.empty()) {
+      std::string text;
+      for (const ValidationIssue& i : issues) text += (text.empty() ? "" : "; ") + i.text();
+      throw Error(ErrorCode::InvalidArgument, text);
+    }
   } catch (...) {
     order_.swap(order);
+    marks_.clear();
     throw;
   }
   periodic_.swap(periodic);
   marks_.clear();
   generation_ = pool_.generation();
-  clearFault();
-}
-
-void Scheduler::clearFault() {
-  faulted_ = false;
-  fault_[0] = '\0';
-}
-
-void Scheduler::setFault(const SignalBase* signal, const Entity* entity,
-                         const char* what) noexcept {
-  faulted_ = true;
-  if (signal != nullptr) {
-    const char* owner = signal->entity() ? signal->entity()->name().c_str() : "";
-    std::snprintf(fault_.data(), fault_.size(), "signal %s.%s: %s", owner, signal->name().c_str(),
-                  what);
-  } else {
-    std::snprintf(fault_.data(), fault_.size(), "entity %s: %s",
-                  entity ? entity->name().c_str() : "?", what);
+  // The refusal of a stale schedule is over; a latched fault is not.
+  if (!faulted_) {
+    fault_ = Fault();
+    text_[0] = '\0';
   }
+}
+
+std::vector<ValidationIssue> Scheduler::validate() const {
+  ValidationContext ctx;
+  for (const Entity* e : pool_.entities()) e->validate(ctx);
+  return ctx.issues();
+}
+
+void Scheduler::clearFault() noexcept {
+  faulted_ = false;
+  fault_ = Fault();
+  text_[0] = '\0';
+  for (Entity* e : pool_.entities()) e->clearFault();
+}
+
+void Scheduler::onFault(Entity& entity, const Fault& fault) noexcept {
+  if (faulted_) return;  // the first one is the cause; later ones follow from it
+  faulted_ = true;
+  fault_ = fault;
+  fault_.tick = now_;
+  entity.latchFault(fault_);
+  formatFault(fault_, text_.data(), text_.size());
+}
+
+void Scheduler::faultFromException(const SignalBase* signal, Entity* entity, ErrorCode code,
+                                   const char* what) noexcept {
+  Entity* owner = signal != nullptr ? signal->entity() : entity;
+  Fault f;
+  f.code = code;
+  if (owner != nullptr)
+    std::snprintf(f.entity.data(), f.entity.size(), "%s", owner->name().c_str());
+  if (signal != nullptr)
+    std::snprintf(f.signal.data(), f.signal.size(), "%s", signal->name().c_str());
+  std::snprintf(f.message.data(), f.message.size(), "%s", what);
+  if (owner != nullptr) {
+    onFault(*owner, f);
+    return;
+  }
+  faulted_ = true;
+  fault_ = f;
+  fault_.tick = now_;
+  formatFault(fault_, text_.data(), text_.size());
+}
+
+void Scheduler::setFrameworkFault(const char* what) noexcept {
+  fault_ = Fault();
+  fault_.tick = now_;
+  std::snprintf(fault_.message.data(), fault_.message.size(), "%s", what);
+  formatFault(fault_, text_.data(), text_.size());
 }
 
 void Scheduler::evaluate(Time t) {
   const bool caching = cachingEnabled();
+  FirstFault first;
+  const FaultScope scope(first);
   for (SignalBase* s : order_) {
     try {
       if (caching) {
@@ -109,41 +153,71 @@ void Scheduler::evaluate(Time t) {
       throw Error(err != nullptr ? err->code() : ErrorCode::Internal,
                   "signal " + s->fullName() + ": " + e.what());
     }
+    first.rethrow();
   }
 }
 
-bool Scheduler::tick(Time t, double period) noexcept {
-  if (faulted_) return false;
-  if (generation_ != pool_.generation()) {
-    std::snprintf(fault_.data(), fault_.size(), "the graph changed since compile()");
-    return false;
-  }
+void Scheduler::runSafeTicks(const TickContext& ctx, std::size_t from) noexcept {
+  for (std::size_t i = from; i < periodic_.size(); ++i) periodic_[i]->safeTick(ctx);
+}
+
+bool Scheduler::computeTick(const TickContext& ctx, std::size_t& ticked) noexcept {
   const SignalBase* signal = nullptr;
-  const Entity* entity = nullptr;
+  Entity* entity = nullptr;
+  // A component that throws anyway is a bug: still latched as a fault, never let through.
   try {
     const bool caching = cachingEnabled();
     for (SignalBase* s : order_) {
       signal = s;
       if (caching) {
-        s->update(t);
+        s->update(ctx.time);
       } else {
-        s->refresh(t);
+        s->refresh(ctx.time);
       }
+      if (faulted_) return false;
     }
     signal = nullptr;
-    const TickContext ctx{t, period};
-    for (Entity* e : periodic_) {
-      entity = e;
-      e->tick(ctx);
+    for (; ticked < periodic_.size(); ++ticked) {
+      entity = periodic_[ticked];
+      entity->tick(ctx);
+      if (faulted_) return false;
     }
+  } catch (const Error& e) {
+    faultFromException(signal, entity, e.code(), e.what());
   } catch (const std::exception& e) {
-    setFault(signal, entity, e.what());
-    return false;
+    faultFromException(signal, entity, ErrorCode::Internal, e.what());
   } catch (...) {
-    setFault(signal, entity, "unknown exception");
+    faultFromException(signal, entity, ErrorCode::Internal, "unknown exception");
+  }
+  return !faulted_;
+}
+
+bool Scheduler::tick(Time t, double period) noexcept {
+  now_ = t;
+  // The periodic entities may be gone: a stale schedule calls nobody.
+  if (generation_ != pool_.generation()) {
+    setFrameworkFault("the graph changed since compile()");
     return false;
   }
-  return true;
+  const TickContext ctx{t, period};
+  if (faulted_) {
+    runSafeTicks(ctx, 0);
+    return false;
+  }
+  std::size_t ticked = 0;
+  bool ok;
+  {
+    const FaultScope scope(*this);
+    ok = computeTick(ctx, ticked);
+  }
+  if (!ok) runSafeTicks(ctx, ticked);
+  return ok;
+}
+
+void Scheduler::safeTick(Time t, double period) noexcept {
+  now_ = t;
+  if (generation_ != pool_.generation()) return;
+  runSafeTicks(TickContext{t, period}, 0);
 }
 
 }  // namespace sot

@@ -5,6 +5,7 @@
 
 #include "sot/entity.hpp"
 #include "sot/error.hpp"
+#include "sot/fault.hpp"
 
 namespace sot {
 
@@ -78,6 +79,10 @@ SignalBase::~SignalBase() {
   }
   detail::g_epoch.fetch_add(1, std::memory_order_relaxed);
   if (entity_ != nullptr) entity_->removeSignal(*this);
+}
+
+Value SignalBase::read(Time t) {
+  return throwingFaults([&] { return readValue(t); });
 }
 
 std::string SignalBase::fullName() const {

@@ -6,8 +6,10 @@
 #include <vector>
 
 #include "sot/command.hpp"
+#include "sot/fault.hpp"
 #include "sot/params.hpp"
 #include "sot/signal.hpp"
+#include "sot/validation.hpp"
 
 namespace sot {
 
@@ -42,6 +44,8 @@ struct EntityInfo {
   std::string doc;
   std::vector<SignalInfo> signals;
   std::vector<CommandInfo> commands;
+  /// The fault latched on this entity (empty() when none).
+  Fault fault;
 };
 
 /// A named node of the graph owning signals and commands. Components derive from it and declare
@@ -89,11 +93,46 @@ class Entity {
   /// naming what is missing.
   virtual void resolve() {}
 
+  /// Called by Scheduler::compile() once the graph is plugged, before its first tick: report
+  /// into `ctx` the constant or plugged inputs whose sizes do not fit (use
+  /// ValidationContext::known; an input whose value comes only with the tick is checked there).
+  virtual void validate(ValidationContext& ctx) const { (void)ctx; }
+
+  /// Lifecycle, on the thread that runs the graph, between two ticks (docs/runtime.md): onStart
+  /// when the runtime's loop starts (its thread or a batch), before the first tick it computes;
+  /// onStop when it stops. They may allocate; a throw is logged and latched as a fault.
+  virtual void onStart() {}
+  virtual void onStop() {}
+  /// Back to the state the entity had after configuration (a device's initial q, an
+  /// integrator's initial value, a solver's warm start), for runtime.reset. Runs between two
+  /// ticks, never while the loop is running; may allocate and throw (sot::Error).
+  virtual void reset() {}
+
   /// True for entities that act once per tick (devices, integrators, tracers).
   bool isPeriodic() const { return periodic_; }
   /// Called once per tick, after the scheduled signals of that tick are up to date. Must not
-  /// allocate, lock or throw.
+  /// allocate, lock or throw: report a fault instead (reportFault) and return.
   virtual void tick(const TickContext&) {}
+  /// Called instead of tick() at every tick while a fault is latched (and at the tick that
+  /// raised it, when this entity's tick had not run yet): the entity's safe action. A device
+  /// holds its state; each device documents its own. Must not allocate, lock or throw; it reads
+  /// no input (inputs are not brought up to date during a fault).
+  virtual void safeTick(const TickContext&) noexcept {}
+
+  /// The tick path's error channel: reports that this entity cannot compute, without throwing
+  /// or allocating, then the caller returns, leaving its outputs as they were. `signal` is this
+  /// entity's signal at fault (the input of the wrong size, the output that cannot be computed)
+  /// or null (the tick hook); the message is printf-formatted into a fixed-size buffer. The
+  /// thread's FaultScope receives it: during a tick the scheduler latches it (here too); a read
+  /// on request throws it. Without a scope the entity latches it itself.
+  void reportFault(const SignalBase* signal, ErrorCode code, const char* format, ...) noexcept
+      __attribute__((format(printf, 4, 5)));
+  /// The first fault latched on this entity since clearFault(); empty() when none.
+  const Fault& fault() const { return fault_; }
+  bool faulted() const { return !fault_.empty(); }
+  /// Keeps `fault` unless one is latched already (the scheduler calls it during a tick).
+  void latchFault(const Fault& fault) noexcept;
+  void clearFault() noexcept { fault_.message[0] = '\0'; }
   /// Signals that the scheduler brings up to date at every tick, before tick hooks run.
   const std::vector<SignalBase*>& tickSignals() const { return tickSignals_; }
 
@@ -126,6 +165,7 @@ class Entity {
   std::string doc_;
   bool periodic_ = false;
   Params params_;
+  Fault fault_;
   std::vector<SignalBase*> signals_;
   std::vector<SignalBase*> tickSignals_;
   std::map<std::string, Command> commands_;

@@ -27,6 +27,9 @@ Value valueFromJsonGuess(const nlohmann::json& j, const std::string& what);
 nlohmann::json valueToJson(const Value& v);
 
 nlohmann::json toJson(const EntityInfo& info);
+/// null when empty, else {"code" (the ErrorCode's name), "message", "entity", "signal" (short
+/// name; null for a tick hook or the framework), "tick" (null outside a tick), "text"}.
+nlohmann::json toJson(const Fault& fault);
 /// {"entities": [{"name", "type"}], "edges": [{"from", "to"}]}
 nlohmann::json graphToJson(const Pool& pool);
 /// [{"type", "plugin", "doc", "params"}], params as a JSON Schema.

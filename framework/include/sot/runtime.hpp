@@ -68,7 +68,8 @@ struct RuntimeStatus {
   /// and skipped periods all count, from 0 at start()), and its CLOCK_MONOTONIC time in ns.
   std::int64_t boundary = 0;
   std::int64_t boundaryNs = 0;
-  std::array<char, 512> fault{};  ///< NUL-terminated; empty when not faulted
+  std::uint64_t faults = 0;  ///< faults latched since construction: tells a new one apart
+  Fault fault;               ///< the latched fault; empty() when not faulted
 };
 
 /// What runBatch() measures per tick. The wall clock costs two vDSO reads (about 20 ns each);
@@ -200,8 +201,10 @@ class CallRequest final : public Request {
 /// Requests from other threads go through a bounded lock-free queue and are applied between
 /// ticks; a full queue rejects the request. With no loop thread and no batch running, requests
 /// run at once on the caller's thread. A tick allocates nothing, takes no lock and throws
-/// nothing; a component that throws latches the fault (status, log) and ticks stop advancing
-/// until clearFault().
+/// nothing. A fault that an entity reports is latched (status, log) until clearFault(); the
+/// clock goes on meanwhile (ticks and time advance) but no signal is computed: every periodic
+/// entity runs its safe action (Entity::safeTick) instead of its tick, so a device holds.
+/// Entities see onStart() when the loop thread or a batch starts and onStop() when it ends.
 ///
 /// Other threads read signal values from watches (watch()): snapshots published after every
 /// computed tick, read without touching the graph or waiting for the loop.
@@ -233,12 +236,13 @@ class Runtime {
   bool pause();
   bool resume();
   /// Paused only: computes the next n ticks, one per period from the next boundary on, and
-  /// waits for them (or for a fault, resume() or stop()). Returns the tick counter after them.
+  /// waits for them (or for resume() or stop()). Returns the tick counter after them.
   /// Throws sot::Error: InvalidArgument when n < 1, Busy when not paused or the queue is full.
   std::int64_t step(std::int64_t n);
 
   /// Batch mode: computes n ticks on the calling thread, applying pending requests before each
-  /// tick, calling `afterTick(graph, tick)` after each. Returns false if a fault stopped it.
+  /// tick, calling `afterTick(graph, tick)` after each. Returns false if a fault was latched at
+  /// any of them (the n ticks are computed all the same, safe actions while it is latched).
   /// Throws sot::Error (Busy) if the loop thread or another batch runs; InvalidArgument when
   /// n < 0. What afterTick throws propagates, the ticks before it stay computed.
   bool runBatch(std::int64_t n,
@@ -283,6 +287,11 @@ class Runtime {
   /// Clears a latched fault at the next boundary (the scheduler's too) and waits for it. False
   /// when the queue was full.
   bool clearFault();
+  /// Not while running (paused, or no loop): calls reset() on every entity, in pool order, at
+  /// the next boundary, and republishes the watches. The tick counter and time go on. Throws
+  /// sot::Error: Busy when running or the queue is full, or what the first entity's reset()
+  /// threw (naming it; the others are reset all the same).
+  void reset();
 
  private:
   enum class Driver { None, Thread, Batch };
@@ -299,8 +308,10 @@ class Runtime {
   void loopMain() noexcept;
   void drainRequests() noexcept;
   void computeTick(bool wall, bool cpu) noexcept;
-  void latchFault() noexcept;
+  void latchFault(const Fault& fault) noexcept;
   void clearFaultNow() noexcept;
+  /// onStart (true) or onStop (false) on every entity of the graph.
+  void lifecycle(bool start) noexcept;
   void advanceBoundary() noexcept;
   void publish() noexcept;
   void setPriority() noexcept;

@@ -117,8 +117,10 @@ class SignalBase {
   /// True when a read at time t would recompute this signal.
   bool isOutdated(Time t) const;
 
-  /// Untyped access for the API, the loader and tools. Throw sot::Error on bad input.
-  virtual Value read(Time t) = 0;
+  /// Untyped access for the API, the loader and tools: the value at time t (recomputed first if
+  /// outdated). Throws sot::Error on bad input, and the first fault that a computation reported
+  /// on the way (with its code and "signal ENTITY.SIGNAL: message").
+  Value read(Time t);
   virtual Value peek() const = 0;
   /// What peek() returns, copied into `out` without building a Value: no heap allocation when
   /// `out` already holds this signal's type and size (see Value::assignInPlace, whose result it
@@ -163,6 +165,8 @@ class SignalBase {
   }
   void setFunctionActive(bool active);
   virtual void compute(Time t) = 0;
+  /// read() without the fault scope.
+  virtual Value readValue(Time t) = 0;
 
   bool hasConstant_ = false;
   bool managed_ = false;
@@ -287,10 +291,6 @@ class Output : public SignalBase {
   T& mutableValue() { return value_; }
   void commit(Time t) { markChanged(t); }
 
-  Value read(Time t) override {
-    detail::checkReadable(*this);
-    return Value((*this)(t));
-  }
   Value peek() const override { return Value(value_); }
   bool copyValueTo(Value& out) const override { return out.assignInPlace(value_); }
   void setValue(const Value& v) override;
@@ -309,6 +309,10 @@ class Output : public SignalBase {
 
  protected:
   void compute(Time t) override { fn_(value_, t); }
+  Value readValue(Time t) override {
+    detail::checkReadable(*this);
+    return Value((*this)(t));
+  }
 
  private:
   friend class Input<T>;
@@ -350,7 +354,6 @@ class Input : public SignalBase {
     markChanged(time());
   }
 
-  Value read(Time t) override;
   Value peek() const override { return Value(value()); }
   bool copyValueTo(Value& out) const override { return out.assignInPlace(value()); }
   void setValue(const Value& v) override;
@@ -358,6 +361,7 @@ class Input : public SignalBase {
 
  protected:
   void compute(Time) override {}
+  Value readValue(Time t) override;
 
  private:
   T constant_{};
@@ -370,7 +374,7 @@ void Output<T>::setValue(const Value& v) {
 }
 
 template <class T>
-Value Input<T>::read(Time t) {
+Value Input<T>::readValue(Time t) {
   detail::checkReadable(*this);
   return Value((*this)(t));
 }

@@ -48,6 +48,8 @@ std::unique_ptr<Graph> Builder::build(const Descriptor& d) {
   if (diags_.empty()) {
     for (std::size_t i = 0; i < d.commands.size(); ++i) runCommand(d.commands[i], *g, args[i]);
   }
+  // Sizes are checked on whatever was built, so that they are reported with the rest.
+  validate(d, *g);
   if (diags_.empty()) compile(d, *g);
   return g;
 }
@@ -253,6 +255,7 @@ void Builder::set(const SetDecl& s, Graph& g) {
   try {
     sig->setValue(valueFromJson(s.value, sig->type(), sig->shape(), s.at.pointer));
   } catch (const std::exception& e) {
+    failedSets_.insert(s.signal);
     auto [ptr, message] = splitPointer(e.what(), s.at.pointer);
     Origin o = s.at;
     o.pointer.clear();
@@ -339,6 +342,25 @@ void Builder::compile(const Descriptor& d, Graph& g) {
       }
     }
     diags_.addRaw({d.entities.empty() ? "" : d.entities.front().at.file->doc.file, 1, 1, "", what});
+  }
+}
+
+void Builder::validate(const Descriptor& d, Graph& g) {
+  for (const ValidationIssue& issue : g.scheduler.validate()) {
+    const std::string path = issue.entity + "." + issue.signal;
+    if (failed_.count(issue.entity) != 0 || failedSets_.count(path) != 0) continue;
+    const std::string text = issue.text();
+    if (auto it = setSignals_.find(path); !issue.signal.empty() && it != setSignals_.end()) {
+      diags_.add(it->second->at, "", text);
+    } else if (auto p = pluggedInputs_.find(path);
+               !issue.signal.empty() && p != pluggedInputs_.end()) {
+      diags_.add(p->second->at, "/to", text);
+    } else if (auto e = declared_.find(issue.entity); e != declared_.end()) {
+      diags_.add(e->second->at, "", text);
+    } else {
+      diags_.addRaw(
+          {d.entities.empty() ? "" : d.entities.front().at.file->doc.file, 1, 1, "", text});
+    }
   }
 }
 

@@ -28,6 +28,9 @@ class Builder {
   void runCommand(const CommandDecl& c, Graph& g, const ValueList& args);
   void evaluate(const SignalDecl& s, Graph& g);
   void compile(const Descriptor& d, Graph& g);
+  /// Entity::validate on the graph built so far, each issue placed where the signal at fault
+  /// was set or plugged, else at its entity's declaration.
+  void validate(const Descriptor& d, Graph& g);
   /// The signal at `path` ("entity.signal"), or null after reporting why.
   SignalBase* find(const Graph& g, const Origin& at, const std::string& sub,
                    const std::string& path);
@@ -43,6 +46,8 @@ class Builder {
   std::map<std::string, const EntityDecl*> declared_;
   std::map<std::string, const PlugDecl*> pluggedInputs_;
   std::map<std::string, const SetDecl*> setSignals_;
+  /// Signals whose set was refused (already reported): not reported again by validate().
+  std::set<std::string> failedSets_;
 };
 
 }  // namespace sot::deployment
