@@ -17,10 +17,6 @@ std::string number(double x) {
   return toString(Value(x));
 }
 
-[[noreturn]] void fault(const std::string& message) {
-  throw Error(ErrorCode::InvalidArgument, message);
-}
-
 }  // namespace
 
 Device::Device(const std::string& name) : Entity(name) {
@@ -49,12 +45,19 @@ Device::Device(const std::string& name) : Entity(name) {
 
 void Device::configure(const Params& params) {
   config_ = deviceConfigFrom(params);
+  initial_ = config_;
+  reset();
+  // Until a controller is plugged, the robot is told to stand still.
+  control_.setValue(Value(Vector(Vector::Zero(config_.state.size()))));
+}
+
+void Device::reset() {
+  // The state and the control type; the inputs are the graph's, not the device's.
+  config_ = initial_;
   q_ = config_.state;
   v_ = config_.velocity;
   state_.write(config_.state, kNever);
   velocity_.write(config_.velocity, kNever);
-  // Until a controller is plugged, the robot is told to stand still.
-  control_.setValue(Value(Vector(Vector::Zero(config_.state.size()))));
 }
 
 Params Device::currentParams() const {
@@ -68,42 +71,58 @@ void Device::tick(const TickContext& ctx) {
   integrate(config_.period > 0.0 ? config_.period : ctx.period, ctx.time);
 }
 
+void Device::safeTick(const TickContext& ctx) noexcept {
+  // The safe action of a kinematic robot: it holds where it is, at rest.
+  velocity_.mutableValue().setZero();
+  velocity_.commit(ctx.time);
+  state_.commit(ctx.time);
+}
+
 void Device::increment(double dt) {
-  if (!(dt > 0.0)) fault("increment: dt must be > 0, got " + number(dt));
-  integrate(dt, state_.time() == kNever ? 0 : state_.time() + 1);
+  if (!(dt > 0.0)) {
+    throw Error(ErrorCode::InvalidArgument, "increment: dt must be > 0, got " + number(dt));
+  }
+  throwingFaults([&] { integrate(dt, state_.time() == kNever ? 0 : state_.time() + 1); });
 }
 
-void Device::checkSize(const Vector& v, const char* what, bool allowEmpty) const {
-  if (v.size() == config_.nv || (allowEmpty && v.size() == 0)) return;
-  fault(std::string(what) + " has size " + std::to_string(v.size()) + ", expected " +
-        std::to_string(config_.nv) + " (nv)" + (allowEmpty ? " or 0 (no limit)" : ""));
+bool Device::sizeFits(const SignalBase& s, const Vector& v, bool allowEmpty) {
+  if (v.size() == config_.nv || (allowEmpty && v.size() == 0)) return true;
+  reportFault(&s, ErrorCode::InvalidArgument, "size %lld, expected %d (nv)%s",
+              static_cast<long long>(v.size()), config_.nv, allowEmpty ? " or 0 (no limit)" : "");
+  return false;
 }
 
-void Device::checkInputs(const Vector& u, const Vector& lower, const Vector& upper,
-                         const Vector& vmax) const {
-  checkSize(u, "control", false);
+bool Device::checkInputs(const Vector& u, const Vector& lower, const Vector& upper,
+                         const Vector& vmax) {
+  if (!sizeFits(control_, u, false)) return false;
   for (Eigen::Index i = 0; i < u.size(); ++i) {
     if (!std::isfinite(u[i])) {
-      fault("signal " + control_.fullName() + ": control[" + std::to_string(i) +
-            "] = " + number(u[i]) +
-            " is not finite; state kept, no integration until the fault is " + "cleared");
+      reportFault(&control_, ErrorCode::InvalidArgument,
+                  "control[%lld] = %g is not finite; the robot holds its state until the fault "
+                  "is cleared",
+                  static_cast<long long>(i), u[i]);
+      return false;
     }
   }
-  checkSize(lower, "lowerJl", true);
-  checkSize(upper, "upperJl", true);
-  checkSize(vmax, "upperVl", true);
-  checkSize(state_.value(), "state", false);
-  checkSize(velocity_.value(), "velocity", false);
+  if (!sizeFits(lowerJl_, lower, true) || !sizeFits(upperJl_, upper, true) ||
+      !sizeFits(upperVl_, vmax, true) || !sizeFits(state_, state_.value(), false) ||
+      !sizeFits(velocity_, velocity_.value(), false)) {
+    return false;
+  }
   const Eigen::Index first = config_.floatingBase ? 6 : 0;
   for (Eigen::Index i = first; i < config_.nv; ++i) {
     if (lower.size() != 0 && upper.size() != 0 && lower[i] > upper[i]) {
-      fault("lowerJl[" + std::to_string(i) + "] = " + number(lower[i]) + " is above upperJl[" +
-            std::to_string(i) + "] = " + number(upper[i]));
+      reportFault(&lowerJl_, ErrorCode::InvalidArgument, "lowerJl[%lld] = %g is above upperJl = %g",
+                  static_cast<long long>(i), lower[i], upper[i]);
+      return false;
     }
     if (vmax.size() != 0 && !(vmax[i] >= 0.0)) {
-      fault("upperVl[" + std::to_string(i) + "] = " + number(vmax[i]) + " must be >= 0");
+      reportFault(&upperVl_, ErrorCode::InvalidArgument, "upperVl[%lld] = %g must be >= 0",
+                  static_cast<long long>(i), vmax[i]);
+      return false;
     }
   }
+  return true;
 }
 
 void Device::integrate(double dt, Time t) {
@@ -111,7 +130,7 @@ void Device::integrate(double dt, Time t) {
   const Vector& lower = lowerJl_(t);
   const Vector& upper = upperJl_(t);
   const Vector& vmax = upperVl_(t);
-  checkInputs(u, lower, upper, vmax);
+  if (!checkInputs(u, lower, upper, vmax)) return;
   if (config_.control == ControlType::Acceleration) {
     v_ = velocity_.value() + dt * u;  // semi-implicit Euler: q moves with the new v
   } else {
@@ -124,12 +143,27 @@ void Device::integrate(double dt, Time t) {
   }
   integrateJoints(dt, lower, upper);
   if (!q_.allFinite() || !v_.allFinite()) {
-    fault("integration over " + number(dt) + " s overflowed; state kept");
+    reportFault(nullptr, ErrorCode::InvalidArgument, "integration over %g s overflowed; state kept",
+                dt);
+    return;
   }
   state_.mutableValue() = q_;
   state_.commit(t);
   velocity_.mutableValue() = v_;
   velocity_.commit(t);
+}
+
+void Device::validate(ValidationContext& ctx) const {
+  const auto check = [&](const Input<Vector>& in, bool allowEmpty) {
+    const Vector* v = ValidationContext::known(in);
+    if (v == nullptr || v->size() == config_.nv || (allowEmpty && v->size() == 0)) return;
+    ctx.fail(in, "has size " + std::to_string(v->size()) + ", expected " +
+                     std::to_string(config_.nv) + " (nv)" + (allowEmpty ? " or 0 (no limit)" : ""));
+  };
+  check(control_, false);
+  check(lowerJl_, true);
+  check(upperJl_, true);
+  check(upperVl_, true);
 }
 
 void Device::saturateVelocity(const Vector& vmax) {
@@ -151,23 +185,33 @@ void Device::integrateJoints(double dt, const Vector& lower, const Vector& upper
   }
 }
 
+void Device::checkCommandSize(const Vector& v, const char* what) const {
+  if (v.size() == config_.nv) return;
+  throw Error(ErrorCode::InvalidArgument, std::string(what) + " has size " +
+                                              std::to_string(v.size()) + ", expected " +
+                                              std::to_string(config_.nv) + " (nv)");
+}
+
 void Device::setState(const Vector& q) {
-  checkSize(q, "state", false);
+  checkCommandSize(q, "state");
   state_.write(q, state_.time());
 }
 
 void Device::setVelocity(const Vector& v) {
-  checkSize(v, "velocity", false);
+  checkCommandSize(v, "velocity");
   velocity_.write(v, velocity_.time());
 }
 
 void Device::setRoot(const Homogeneous& pose) {
-  if (!config_.floatingBase) fault("setRoot needs a floating base (param floating_base)");
+  if (!config_.floatingBase) {
+    throw Error(ErrorCode::InvalidArgument, "setRoot needs a floating base (param floating_base)");
+  }
   const Eigen::Matrix3d R = pose.topLeftCorner<3, 3>();
   const double off = (R.transpose() * R - Eigen::Matrix3d::Identity()).cwiseAbs().maxCoeff();
   if (off > 1e-9 || R.determinant() < 0.0 ||
       !pose.row(3).isApprox(Eigen::RowVector4d(0, 0, 0, 1))) {
-    fault("setRoot: expected a rigid transform (orthonormal rotation, last row 0 0 0 1)");
+    throw Error(ErrorCode::InvalidArgument,
+                "setRoot: expected a rigid transform (orthonormal rotation, last row 0 0 0 1)");
   }
   Vector q = state_.value();
   q.head<3>() = pose.topRightCorner<3, 1>();

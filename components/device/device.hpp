@@ -13,8 +13,9 @@ namespace sot::device {
 /// period into the stored outputs `state` (q) and `velocity` (v), the free flyer on SE(3).
 /// When plugged (or set), lowerJl/upperJl bound the joint positions and upperVl the joint
 /// velocities; the free flyer's entries are never bounded. A control that is not finite, or of
-/// the wrong size, stops the tick before anything changes: the scheduler latches the fault and
-/// the device integrates again only once it is cleared.
+/// the wrong size, is reported as a fault before anything changes: the scheduler latches it,
+/// and until it is cleared the device runs its safe action at every tick: q holds, v = 0.
+/// reset() goes back to the configured state and velocity.
 class Device : public Entity {
  public:
   static constexpr const char* kDoc =
@@ -29,6 +30,9 @@ class Device : public Entity {
   Params currentParams() const override;
 
   void tick(const TickContext& ctx) override;
+  void safeTick(const TickContext& ctx) noexcept override;
+  void reset() override;
+  void validate(ValidationContext& ctx) const override;
   /// Upstream's increment: one integration step of dt at the state's next time stamp, for
   /// scripts and tests that run without the loop.
   void increment(double dt);
@@ -44,16 +48,17 @@ class Device : public Entity {
   void configure(const Params& params) override;
 
  private:
-  /// One step; throws sot::Error (the fault) before changing anything.
+  /// One step; reports a fault (and changes nothing) on inputs that do not fit.
   void integrate(double dt, Time t);
-  void checkInputs(const Vector& u, const Vector& lower, const Vector& upper,
-                   const Vector& vmax) const;
-  void checkSize(const Vector& v, const char* what, bool allowEmpty) const;
+  bool checkInputs(const Vector& u, const Vector& lower, const Vector& upper, const Vector& vmax);
+  bool sizeFits(const SignalBase& s, const Vector& v, bool allowEmpty);
+  void checkCommandSize(const Vector& v, const char* what) const;
   void saturateVelocity(const Vector& vmax);
   void integrateJoints(double dt, const Vector& lower, const Vector& upper);
 
   DeviceConfig config_;
-  Vector q_;  ///< work buffers, sized by configure()
+  DeviceConfig initial_;  ///< as configured, for reset()
+  Vector q_;              ///< work buffers, sized by configure()
   Vector v_;
 
   Input<Vector> control_{this, "control"};

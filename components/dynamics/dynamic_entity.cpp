@@ -61,7 +61,7 @@ Dynamic::Dynamic(const std::string& name)
                     [this](Vector& b, Time t) {
                       kinematics_(t);
                       const Vector& v = velocity_(t);
-                      checkSize(v, "velocity");
+                      if (!sizeFits(velocity_, v)) return;
                       b.resize(model_->nv);
                       engine_->inverseDynamics(v, zero_, b);
                     },
@@ -77,7 +77,7 @@ Dynamic::Dynamic(const std::string& name)
                [this](Vector& h, Time t) {
                  kinematics_(t);
                  const Vector& v = velocity_(t);
-                 checkSize(v, "velocity");
+                 if (!sizeFits(velocity_, v)) return;
                  h = engine_->centroidalMomentum(v);
                },
                {&kinematics_, &velocity_}),
@@ -147,11 +147,21 @@ void Dynamic::createOpPoint(const std::string& name, const std::string& frame) {
   opPoints_.emplace(name, std::make_unique<OpPoint>(*this, name, *f));
 }
 
-void Dynamic::checkSize(const Vector& v, const char* what) const {
-  if (v.size() != model_->nv) {
-    throw Error(ErrorCode::InvalidArgument, std::string(what) + " has size " +
-                                                std::to_string(v.size()) + ", expected " +
-                                                std::to_string(model_->nv));
+bool Dynamic::sizeFits(const Input<Vector>& in, const Vector& v) {
+  if (v.size() == model_->nv) return true;
+  reportFault(&in, ErrorCode::InvalidArgument, "size %lld, expected %d (nv)",
+              static_cast<long long>(v.size()), model_->nv);
+  return false;
+}
+
+void Dynamic::validate(ValidationContext& ctx) const {
+  if (!model_) return;
+  for (const Input<Vector>* in : {&position_, &velocity_, &acceleration_}) {
+    const Vector* v = ValidationContext::known(*in);
+    if (v != nullptr && v->size() != model_->nv) {
+      ctx.fail(*in, "has size " + std::to_string(v->size()) + ", expected " +
+                        std::to_string(model_->nv) + " (nv)");
+    }
   }
 }
 
@@ -162,21 +172,24 @@ std::unique_ptr<Engine> Dynamic::makeEngine(std::shared_ptr<const RobotModel> mo
 
 void Dynamic::kinematics(std::int64_t& stamp, Time t) {
   const Vector& q = position_(t);
-  checkSize(q, "position");
-  if (!q.allFinite()) throw Error(ErrorCode::InvalidArgument, "position is not finite");
+  if (!sizeFits(position_, q)) return;
+  if (!q.allFinite()) {
+    reportFault(&position_, ErrorCode::InvalidArgument, "is not finite");
+    return;
+  }
   engine_->setPosition(q);
   ++stamp;
 }
 
 void Dynamic::zmp(Vector& p, Time t) {
   if (!model_->floatingBase) {
-    throw Error(ErrorCode::InvalidArgument, "zmp needs a floating base (param floating_base)");
+    reportFault(&zmp_, ErrorCode::InvalidArgument, "needs a floating base (param floating_base)");
+    return;
   }
   kinematics_(t);
   const Vector& v = velocity_(t);
   const Vector& a = acceleration_(t);
-  checkSize(v, "velocity");
-  checkSize(a, "acceleration");
+  if (!sizeFits(velocity_, v) || !sizeFits(acceleration_, a)) return;
   engine_->inverseDynamics(v, a, tau_);
   // The base's generalised force is the wrench the ground must supply: force and moment about
   // the base origin, in the base frame. The ZMP is where that wrench's moment has no horizontal

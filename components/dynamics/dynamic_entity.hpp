@@ -29,6 +29,7 @@ class Dynamic : public Entity {
   /// Adds op-point NAME on URDF link or joint FRAME (outputs NAME and JNAME).
   void createOpPoint(const std::string& name, const std::string& frame);
   const RobotModel& model() const { return *model_; }
+  void validate(ValidationContext& ctx) const override;
 
  protected:
   void configure(const Params& params) override;
@@ -39,7 +40,8 @@ class Dynamic : public Entity {
  private:
   struct OpPoint;
   void kinematics(std::int64_t& stamp, Time t);
-  void checkSize(const Vector& v, const char* what) const;
+  /// Whether `v`, read from `in`, has size nv; false after reporting a fault.
+  bool sizeFits(const Input<Vector>& in, const Vector& v);
   void zmp(Vector& p, Time t);
   std::string displayModel() const;
 

@@ -14,6 +14,8 @@ class FeatureCom : public Entity {
 
   explicit FeatureCom(const std::string& name);
 
+  void validate(ValidationContext& ctx) const override;
+
  private:
   void computeError(Vector& e, Time t);
   void computeJacobian(Matrix& j, Time t);

@@ -8,7 +8,7 @@ FeatureGeneric::FeatureGeneric(const std::string& name) : Entity(name) {}
 
 void FeatureGeneric::computeJacobian(Matrix& j, Time t) {
   const Matrix& in = jacobianIN_(t);
-  checkShape(jacobianIN_, in, errorIN_(t).size(), in.cols());
+  if (!checkShape(jacobianIN_, in, errorIN_(t).size(), in.cols())) return;
   j = in;
 }
 
@@ -19,8 +19,16 @@ void FeatureGeneric::computeErrordot(Vector& d, Time t) {
     d.setZero(m);
     return;
   }
-  checkSize(errordotIN_, in, m);
+  if (!checkSize(errordotIN_, in, m)) return;
   d = in;
+}
+
+void FeatureGeneric::validate(ValidationContext& ctx) const {
+  const Vector* e = ValidationContext::known(errorIN_);
+  if (e == nullptr) return;
+  validateRows(ctx, jacobianIN_, e->size());
+  const Vector* d = ValidationContext::known(errordotIN_);
+  if (d != nullptr && d->size() != 0) validateSize(ctx, errordotIN_, e->size());
 }
 
 }  // namespace sot::features

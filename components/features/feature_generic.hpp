@@ -14,6 +14,8 @@ class FeatureGeneric : public Entity {
 
   explicit FeatureGeneric(const std::string& name);
 
+  void validate(ValidationContext& ctx) const override;
+
  private:
   void computeJacobian(Matrix& j, Time t);
   void computeErrordot(Vector& d, Time t);

@@ -30,19 +30,23 @@ void FeatureJointLimits::configure(const Params& params) {
 
 Eigen::Index FeatureJointLimits::dimension(Time t) {
   const Eigen::Index nv = joint_(t).size();
-  checkSize(upperJl_, upperJl_(t), nv);
-  checkSize(lowerJl_, lowerJl_(t), nv);
+  if (!checkSize(upperJl_, upperJl_(t), nv) || !checkSize(lowerJl_, lowerJl_(t), nv)) return -1;
+  const Vector& lower = lowerJl_.value();
+  const Vector& upper = upperJl_.value();
+  for (Eigen::Index i = 0; i < nv; ++i) {
+    if (lower(i) > upper(i)) {
+      reportFault(&lowerJl_, ErrorCode::InvalidArgument,
+                  "coordinate %lld has lowerJl %g above upperJl %g", static_cast<long long>(i),
+                  lower(i), upper(i));
+      return -1;
+    }
+  }
   return nv;
 }
 
-double FeatureJointLimits::errorOf(Eigen::Index i, double q, double lower, double upper) const {
+double FeatureJointLimits::errorOf(double q, double lower, double upper) const {
   const double range = upper - lower;
   if (!std::isfinite(range)) return 0.0;
-  if (range < 0.0) {
-    throw Error(ErrorCode::InvalidArgument, "FeatureJointLimits " + name() + ": coordinate " +
-                                                std::to_string(i) + " has lowerJl " +
-                                                number(lower) + " above upperJl " + number(upper));
-  }
   const double band = threshold_ * range;
   if (q > upper - band) return q - (upper - band);
   if (q < lower + band) return q - (lower + band);
@@ -51,22 +55,31 @@ double FeatureJointLimits::errorOf(Eigen::Index i, double q, double lower, doubl
 
 void FeatureJointLimits::computeError(Vector& e, Time t) {
   const Eigen::Index nv = dimension(t);
+  if (nv < 0) return;
   const Vector& q = joint_(t);
   const Vector& lower = lowerJl_(t);
   const Vector& upper = upperJl_(t);
   e.resize(nv);
-  for (Eigen::Index i = 0; i < nv; ++i) e(i) = errorOf(i, q(i), lower(i), upper(i));
+  for (Eigen::Index i = 0; i < nv; ++i) e(i) = errorOf(q(i), lower(i), upper(i));
 }
 
 void FeatureJointLimits::computeJacobian(Matrix& j, Time t) {
   const Eigen::Index nv = dimension(t);
+  if (nv < 0) return;
   const Vector& q = joint_(t);
   const Vector& lower = lowerJl_(t);
   const Vector& upper = upperJl_(t);
   j.setZero(nv, nv);
   for (Eigen::Index i = 0; i < nv; ++i) {
-    if (errorOf(i, q(i), lower(i), upper(i)) != 0.0) j(i, i) = 1.0;
+    if (errorOf(q(i), lower(i), upper(i)) != 0.0) j(i, i) = 1.0;
   }
+}
+
+void FeatureJointLimits::validate(ValidationContext& ctx) const {
+  const Vector* q = ValidationContext::known(joint_);
+  if (q == nullptr) return;
+  validateSize(ctx, upperJl_, q->size());
+  validateSize(ctx, lowerJl_, q->size());
 }
 
 }  // namespace sot::features

@@ -22,10 +22,13 @@ class FeatureJointLimits : public Entity {
  protected:
   void configure(const Params& params) override;
 
+  void validate(ValidationContext& ctx) const override;
+
  private:
-  /// The error of coordinate i at q between its limits (0 outside the zones).
-  double errorOf(Eigen::Index i, double q, double lower, double upper) const;
-  /// Checks the three sizes at t and returns nv.
+  /// The error of a coordinate at q between its limits (0 outside the zones).
+  double errorOf(double q, double lower, double upper) const;
+  /// Checks the three sizes and the limits' order at t and returns nv; -1 after reporting a
+  /// fault.
   Eigen::Index dimension(Time t);
   void computeError(Vector& e, Time t);
   void computeJacobian(Matrix& j, Time t);

@@ -19,6 +19,8 @@ class FeaturePoint6d : public Entity {
 
   explicit FeaturePoint6d(const std::string& name);
 
+  void validate(ValidationContext& ctx) const override;
+
  private:
   void computeError(Vector& e, Time t);
   void computeJacobian(Matrix& j, Time t);

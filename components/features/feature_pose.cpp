@@ -19,21 +19,24 @@ Homogeneous FeaturePose::relative(Time t) {
 void FeaturePose::computeError(Vector& e, Time t) {
   ab_ = relative(t);
   poseError(ab_, reference_(t), pe_, true);
-  selectEntries(selec_.at(t), pe_.error, e);
+  Selection s;
+  if (selec_.at(t, s)) selectEntries(s, pe_.error, e);
 }
 
 void FeaturePose::computeJacobian(Matrix& j, Time t) {
   error_(t);  // refreshes ab_ and pe_
   const Matrix& ja = jqA_(t);
   const Matrix& jb = jqB_(t);
-  checkShape(jqA_, ja, 6, ja.cols());
-  checkShape(jqB_, jb, 6, ja.cols());
+  Selection s;
+  if (!checkShape(jqA_, ja, 6, ja.cols()) || !checkShape(jqB_, jb, 6, ja.cols()) ||
+      !selec_.at(t, s)) {
+    return;
+  }
   // A body twist xi_a of A moves aMb by exp(-xi_a) on the left, which is exp(-Ad(bMa) xi_a)
   // on the right: the relative twist in B is JqB v - Ad(bMa) JqA v.
   const Matrix3 rba = ab_.topLeftCorner<3, 3>().transpose();
   const Matrix6 throughA = pe_.dCurrent * adjoint(rba, -rba * ab_.topRightCorner<3, 1>());
   // The selected rows of both maps, then two products: nothing column by column.
-  const Selection s = selec_.at(t);
   Eigen::Matrix<double, Eigen::Dynamic, 6, 0, 6, 6> rowsB(s.count, 6), rowsA(s.count, 6);
   for (int i = 0; i < s.count; ++i) {
     rowsB.row(i) = pe_.dCurrent.row(s.rows[i]);
@@ -47,9 +50,15 @@ void FeaturePose::computeJacobian(Matrix& j, Time t) {
 void FeaturePose::computeErrordot(Vector& d, Time t) {
   error_(t);
   const Vector& vref = referenceVelocity_(t);
-  checkSize(referenceVelocity_, vref, 6);
+  Selection s;
+  if (!checkSize(referenceVelocity_, vref, 6) || !selec_.at(t, s)) return;
   const Vector6 full = pe_.dDesired * vref.head<6>();
-  selectEntries(selec_.at(t), full, d);
+  selectEntries(s, full, d);
+}
+
+void FeaturePose::validate(ValidationContext& ctx) const {
+  validateRows(ctx, jqA_, 6);
+  validateRows(ctx, jqB_, 6);
 }
 
 }  // namespace sot::features

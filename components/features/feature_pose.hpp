@@ -19,6 +19,8 @@ class FeaturePose : public Entity {
 
   explicit FeaturePose(const std::string& name);
 
+  void validate(ValidationContext& ctx) const override;
+
  private:
   Homogeneous relative(Time t);
   void computeError(Vector& e, Time t);

@@ -41,17 +41,17 @@ bool FeaturePosture::selected(Eigen::Index i) const {
 
 std::pair<Eigen::Index, Eigen::Index> FeaturePosture::dimensions(Time t) {
   const Eigen::Index nv = state_(t).size();
-  checkSize(posture_, posture_(t), nv);
+  if (!checkSize(posture_, posture_(t), nv)) return {-1, 0};
   if (!dofs_.empty() && static_cast<Eigen::Index>(dofs_.size()) != nv) {
-    throw Error(ErrorCode::InvalidArgument, "FeaturePosture " + name() + ": param dofs has " +
-                                                std::to_string(dofs_.size()) +
-                                                " characters, but signal " + state_.fullName() +
-                                                " has size " + std::to_string(nv));
+    reportFault(&state_, ErrorCode::InvalidArgument, "size %lld, but param dofs has %zu characters",
+                static_cast<long long>(nv), dofs_.size());
+    return {-1, 0};
   }
   if (floatingBase_ && nv < 6) {
-    throw Error(ErrorCode::InvalidArgument, "FeaturePosture " + name() +
-                                                ": floating_base needs a state of size >= 6, got " +
-                                                std::to_string(nv));
+    reportFault(&state_, ErrorCode::InvalidArgument,
+                "size %lld, but floating_base needs a state of size >= 6",
+                static_cast<long long>(nv));
+    return {-1, 0};
   }
   Eigen::Index m = 0;
   for (Eigen::Index i = 0; i < nv; ++i) m += selected(i) ? 1 : 0;
@@ -60,6 +60,7 @@ std::pair<Eigen::Index, Eigen::Index> FeaturePosture::dimensions(Time t) {
 
 void FeaturePosture::computeError(Vector& e, Time t) {
   const auto [nv, m] = dimensions(t);
+  if (nv < 0) return;
   const Vector& q = state_(t);
   const Vector& q0 = posture_(t);
   e.resize(m);
@@ -70,6 +71,7 @@ void FeaturePosture::computeError(Vector& e, Time t) {
 
 void FeaturePosture::computeJacobian(Matrix& j, Time t) {
   const auto [nv, m] = dimensions(t);
+  if (nv < 0) return;
   const Vector& q = state_(t);
   j.setZero(m, nv);
   Matrix3 rot = Matrix3::Identity();
@@ -99,12 +101,22 @@ void FeaturePosture::computeJacobian(Matrix& j, Time t) {
 
 void FeaturePosture::computeErrordot(Vector& d, Time t) {
   const auto [nv, m] = dimensions(t);
+  if (nv < 0) return;
   const Vector& dq0 = postureDot_(t);
   d.setZero(m);
-  if (dq0.size() == 0) return;
-  checkSize(postureDot_, dq0, nv);
+  if (dq0.size() == 0 || !checkSize(postureDot_, dq0, nv)) return;
   for (Eigen::Index i = 0, r = 0; i < nv; ++i) {
     if (selected(i)) d(r++) = -dq0(i);
+  }
+}
+
+void FeaturePosture::validate(ValidationContext& ctx) const {
+  const Vector* q = ValidationContext::known(state_);
+  if (q == nullptr) return;
+  validateSize(ctx, posture_, q->size());
+  if (!dofs_.empty() && static_cast<Eigen::Index>(dofs_.size()) != q->size()) {
+    ctx.fail(state_, "has size " + std::to_string(q->size()) + ", but param dofs has " +
+                         std::to_string(dofs_.size()) + " characters");
   }
 }
 

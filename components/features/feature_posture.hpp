@@ -21,8 +21,11 @@ class FeaturePosture : public Entity {
  protected:
   void configure(const Params& params) override;
 
+  void validate(ValidationContext& ctx) const override;
+
  private:
   /// Checks the sizes at t and returns nv and the number of selected coordinates.
+  /// (nv, selected rows); nv = -1 after reporting a fault.
   std::pair<Eigen::Index, Eigen::Index> dimensions(Time t);
   bool selected(Eigen::Index i) const;
   void computeError(Vector& e, Time t);

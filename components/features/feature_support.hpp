@@ -16,20 +16,20 @@ struct Selection {
 };
 
 /// A string of n characters 0 or 1, character k keeping component k. A malformed string is
-/// refused when set, with a message naming the signal; one arriving through a plug makes the
-/// evaluation throw the same message.
+/// refused when set, with a message naming the signal; one arriving through a plug is reported
+/// as a fault of the same text.
 class SelectionInput : public Input<std::string> {
  public:
   /// `axes` names the components for messages ("x y z rx ry rz").
   SelectionInput(Entity* entity, std::string name, int n, const char* axes);
 
   void setValue(const Value& v) override;
-  /// The selection read at t (allocates nothing).
-  Selection at(Time t);
+  /// The selection read at t into `out` (allocates nothing); false after reporting a fault of
+  /// the entity when the string is malformed.
+  bool at(Time t, Selection& out);
 
  private:
   bool parse(const std::string& s, Selection& out) const;
-  [[noreturn]] void refuse(const std::string& s) const;
 
   int n_;
   const char* axes_;
@@ -38,9 +38,13 @@ class SelectionInput : public Input<std::string> {
 /// A number as messages show it (shortest form, "0.7" rather than "0.700000").
 std::string number(double x);
 
-/// Throw sot::Error naming the signal, its size and the size expected.
-void checkSize(const SignalBase& s, const Vector& v, Eigen::Index n);
-void checkShape(const SignalBase& s, const Matrix& m, Eigen::Index rows, Eigen::Index cols);
+/// True when the size fits; otherwise false, after reporting a fault of the signal's entity
+/// naming the signal, its size and the size expected (tick path: allocates nothing).
+bool checkSize(const SignalBase& s, const Vector& v, Eigen::Index n);
+bool checkShape(const SignalBase& s, const Matrix& m, Eigen::Index rows, Eigen::Index cols);
+/// The same at compile time, for Entity::validate: a known value that does not fit fails `ctx`.
+void validateSize(ValidationContext& ctx, const Input<Vector>& in, Eigen::Index n);
+void validateRows(ValidationContext& ctx, const Input<Matrix>& in, Eigen::Index rows);
 
 /// out = the selected entries of `full`.
 template <class V>

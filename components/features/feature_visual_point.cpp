@@ -40,26 +40,27 @@ void FeatureVisualPoint::configure(const Params& params) {
   }
 }
 
-Vector3 FeatureVisualPoint::targetInCamera(Time t) {
+bool FeatureVisualPoint::targetInCamera(Time t, Vector3& p) {
   const Homogeneous& m = position_(t);
   const Vector& target = target_(t);
-  checkSize(target_, target, 3);
+  if (!checkSize(target_, target, 3)) return false;
   const Matrix3 r = m.topLeftCorner<3, 3>() * axes_;
-  return r.transpose() * (target.head<3>() - m.topRightCorner<3, 1>());
+  p = r.transpose() * (target.head<3>() - m.topRightCorner<3, 1>());
+  return true;
 }
 
 void FeatureVisualPoint::computeError(Vector& e, Time t) {
-  const Vector3 p = targetInCamera(t);
+  Vector3 p;
   const Vector& ref = reference_(t);
-  checkSize(reference_, ref, 2);
+  if (!targetInCamera(t, p) || !checkSize(reference_, ref, 2)) return;
   e.setZero(2);
   if (visible(p)) e << p.x() / p.z() - ref(0), p.y() / p.z() - ref(1);
 }
 
 void FeatureVisualPoint::computeJacobian(Matrix& j, Time t) {
   const Matrix& jq = jq_(t);
-  checkShape(jq_, jq, 6, jq.cols());
-  const Vector3 p = targetInCamera(t);
+  Vector3 p;
+  if (!checkShape(jq_, jq, 6, jq.cols()) || !targetInCamera(t, p)) return;
   j.setZero(2, jq.cols());
   if (!visible(p)) return;
   const double z = p.z(), x = p.x() / z, y = p.y() / z;
@@ -76,9 +77,17 @@ void FeatureVisualPoint::computeJacobian(Matrix& j, Time t) {
 
 void FeatureVisualPoint::computeErrordot(Vector& d, Time t) {
   const Vector& v = referenceVelocity_(t);
-  checkSize(referenceVelocity_, v, 2);
+  Vector3 p;
+  if (!checkSize(referenceVelocity_, v, 2) || !targetInCamera(t, p)) return;
   d.setZero(2);
-  if (visible(targetInCamera(t))) d = -v;
+  if (visible(p)) d = -v;
 }
+
+bool FeatureVisualPoint::isVisible(Time t) {
+  Vector3 p;
+  return targetInCamera(t, p) && visible(p);
+}
+
+void FeatureVisualPoint::validate(ValidationContext& ctx) const { validateRows(ctx, jq_, 6); }
 
 }  // namespace sot::features

@@ -24,9 +24,12 @@ class FeatureVisualPoint : public Entity {
  protected:
   void configure(const Params& params) override;
 
+  void validate(ValidationContext& ctx) const override;
+
  private:
-  /// The target in the optical frame at t.
-  Vector3 targetInCamera(Time t);
+  /// The target in the optical frame at t; false after reporting a fault.
+  bool targetInCamera(Time t, Vector3& p);
+  bool isVisible(Time t);
   bool visible(const Vector3& p) const { return p.z() > minDepth_; }
   void computeError(Vector& e, Time t);
   void computeJacobian(Matrix& j, Time t);
@@ -51,10 +54,8 @@ class FeatureVisualPoint : public Entity {
                            "errordot",
                            [this](Vector& d, Time t) { computeErrordot(d, t); },
                            {&position_, &target_, &referenceVelocity_}};
-  Output<bool> visible_{this,
-                        "visible",
-                        [this](bool& v, Time t) { v = visible(targetInCamera(t)); },
-                        {&position_, &target_}};
+  Output<bool> visible_{
+      this, "visible", [this](bool& v, Time t) { v = isVisible(t); }, {&position_, &target_}};
 };
 
 }  // namespace sot::features

@@ -16,7 +16,8 @@ void StackOfVector::operator()(const std::vector<const Vector*>& xs, Vector& y) 
 void MultiplyOfMatrix::operator()(const std::vector<const Matrix*>& xs, Matrix& y) {
   for (std::size_t i = 1; i < xs.size(); ++i) {
     if (xs[i]->rows() != xs[i - 1]->cols()) {
-      throwProductShape(i, xs[i]->rows(), xs[i - 1]->cols(), i - 1);
+      failProductShape(i, xs[i]->rows(), xs[i - 1]->cols(), i - 1);
+      return;
     }
   }
   if (xs.size() == 1) {
@@ -39,12 +40,12 @@ void MultiplyOfMatrixHomo::operator()(const std::vector<const Homogeneous*>& xs,
 }
 
 void MultiplyMatrixVector::operator()(const Matrix& a, const Vector& b, Vector& y) const {
-  requireSize("sin2", b, a.cols(), "the number of columns of sin1");
+  if (!requireSize("sin2", b, a.cols(), "the number of columns of sin1")) return;
   y.noalias() = a * b;
 }
 
 void SubstractOfVector::operator()(const Vector& a, const Vector& b, Vector& y) const {
-  requireSize("sin2", b, a.size(), "the size of sin1");
+  if (!requireSize("sin2", b, a.size(), "the size of sin1")) return;
   y = a - b;
 }
 

@@ -52,7 +52,10 @@ struct LinearCombination : VariadicOpBase {
   void operator()(const std::vector<const T*>& xs, T& y) const {
     if constexpr (std::is_same_v<T, Vector>) {
       for (std::size_t i = 1; i < xs.size(); ++i) {
-        if (xs[i]->size() != xs[0]->size()) throwInputSize(i, xs[i]->size(), xs[0]->size(), 0);
+        if (xs[i]->size() != xs[0]->size()) {
+          failInputSize(i, xs[i]->size(), xs[0]->size(), 0);
+          return;
+        }
       }
     }
     y = coeffs_(0) * *xs[0];

@@ -1,14 +1,16 @@
 #include "checks.hpp"
 
+#include <array>
 #include <cmath>
+#include <cstdarg>
+#include <cstdio>
+#include <sot/fault.hpp>
 
 namespace sot::operators {
 
 namespace {
 
 std::string str(Index i) { return std::to_string(i); }
-
-std::string rangeText(Range r) { return "[" + str(r.start) + ", " + str(r.end) + ")"; }
 
 Index integral(double v, const std::string& what) {
   if (v != std::floor(v)) {
@@ -19,43 +21,64 @@ Index integral(double v, const std::string& what) {
 
 }  // namespace
 
-void throwSize(const char* signal, Index got, Index expected, const char* hint) {
-  std::string m = std::string(signal) + " has size " + str(got) + ", expected " + str(expected);
+void throwSize(const char* what, Index got, Index expected, const char* hint) {
+  std::string m = std::string(what) + " has size " + str(got) + ", expected " + str(expected);
   if (*hint != '\0') m += std::string(" (") + hint + ")";
   throw Error(ErrorCode::InvalidArgument, m);
 }
 
-void throwShape(const char* signal, Index rows, Index cols, Index erows, Index ecols) {
-  throw Error(ErrorCode::InvalidArgument, std::string(signal) + " is " + str(rows) + "x" +
-                                              str(cols) + ", expected " + str(erows) + "x" +
-                                              str(ecols));
+namespace {
+thread_local Entity* t_target = nullptr;
+}  // namespace
+
+FaultTarget::FaultTarget(Entity& entity) noexcept : previous_(t_target) { t_target = &entity; }
+
+FaultTarget::~FaultTarget() { t_target = previous_; }
+
+bool fail(const char* signal, const char* format, ...) {
+  std::array<char, Fault::kMessageSize> message{};
+  va_list args;
+  va_start(args, format);
+  std::vsnprintf(message.data(), message.size(), format, args);
+  va_end(args);
+  if (t_target == nullptr) {
+    throw Error(ErrorCode::InvalidArgument, std::string(signal) + ": " + message.data());
+  }
+  t_target->reportFault(t_target->findSignal(signal), ErrorCode::InvalidArgument, "%s",
+                        message.data());
+  return false;
 }
 
-void throwRange(const char* signal, Index size, Range range, const char* unit) {
-  throw Error(ErrorCode::InvalidArgument, std::string(signal) + " has " + str(size) + " " + unit +
-                                              ": the selection " + rangeText(range) + " needs " +
-                                              str(range.end));
+bool failSize(const char* signal, Index got, Index expected, const char* hint) {
+  return fail(signal, "size %lld, expected %lld%s%s%s", static_cast<long long>(got),
+              static_cast<long long>(expected), *hint != '\0' ? " (" : "", hint,
+              *hint != '\0' ? ")" : "");
 }
 
-void throwSizeOf(const SignalBase& signal, Index got, Index expected, const std::string& why) {
-  throw Error(ErrorCode::InvalidArgument, signal.fullName() + " has size " + str(got) +
-                                              ", expected " + str(expected) + " (" + why + ")");
+bool failShape(const char* signal, Index rows, Index cols, Index erows, Index ecols) {
+  return fail(signal, "%lldx%lld, expected %lldx%lld", static_cast<long long>(rows),
+              static_cast<long long>(cols), static_cast<long long>(erows),
+              static_cast<long long>(ecols));
 }
 
-void throwInputSize(std::size_t input, Index got, Index expected, std::size_t reference) {
-  throw Error(ErrorCode::InvalidArgument, "sin" + std::to_string(input) + " has size " + str(got) +
-                                              ", expected " + str(expected) + " (the size of sin" +
-                                              std::to_string(reference) + ")");
+bool failRange(const char* signal, Index size, Range range, const char* unit) {
+  return fail(signal, "%lld %s: the selection [%lld, %lld) needs %lld",
+              static_cast<long long>(size), unit, static_cast<long long>(range.start),
+              static_cast<long long>(range.end), static_cast<long long>(range.end));
 }
 
-void throwProductShape(std::size_t input, Index rows, Index cols, std::size_t previous) {
-  throw Error(ErrorCode::InvalidArgument,
-              "sin" + std::to_string(input) + " has " + str(rows) + " rows, expected " + str(cols) +
-                  " (the columns of sin" + std::to_string(previous) + ")");
+bool failInputSize(std::size_t input, Index got, Index expected, std::size_t reference) {
+  std::array<char, 16> name{};
+  std::snprintf(name.data(), name.size(), "sin%zu", input);
+  return fail(name.data(), "size %lld, expected %lld (the size of sin%zu)",
+              static_cast<long long>(got), static_cast<long long>(expected), reference);
 }
 
-void rethrowFor(const Entity& entity, const Error& error) {
-  throw Error(error.code(), entity.name() + "." + error.what());
+bool failProductShape(std::size_t input, Index rows, Index cols, std::size_t previous) {
+  std::array<char, 16> name{};
+  std::snprintf(name.data(), name.size(), "sin%zu", input);
+  return fail(name.data(), "%lld rows, expected %lld (the columns of sin%zu)",
+              static_cast<long long>(rows), static_cast<long long>(cols), previous);
 }
 
 Range makeRange(std::int64_t start, std::int64_t end, const std::string& what) {

@@ -6,8 +6,9 @@
 #include <string>
 #include <vector>
 
-// Size and index checks shared by the operators. The checks are inline and cheap; the messages
-// are built out of line, only when a check fails, so that the tick path builds no string.
+// Size and index checks shared by the operators. The checks are inline and cheap; a failed one
+// reports a fault of the operator that is computing (OperatorEntity::run names it for the
+// thread), formatted into a fixed buffer: the tick path builds no string and throws nothing.
 
 namespace sot::operators {
 
@@ -20,41 +21,50 @@ struct Range {
   Index size() const { return end - start; }
 };
 
-/// Throws "SIGNAL has size GOT, expected EXPECTED" (and ` (HINT)` when a hint is given).
-[[noreturn]] void throwSize(const char* signal, Index got, Index expected, const char* hint = "");
-/// Throws "SIGNAL is ROWSxCOLS, expected EROWSxECOLS".
-[[noreturn]] void throwShape(const char* signal, Index rows, Index cols, Index erows, Index ecols);
-/// Throws "SIGNAL has SIZE UNIT: the selection [START, END) needs END".
-[[noreturn]] void throwRange(const char* signal, Index size, Range range,
-                             const char* unit = "elements");
+/// Configuration and commands: throws "WHAT has size GOT, expected EXPECTED" (and ` (HINT)`).
+[[noreturn]] void throwSize(const char* what, Index got, Index expected, const char* hint = "");
 
-/// Throws "ENTITY.SIGNAL has size GOT, expected EXPECTED (WHY)", for entities that name their
-/// own signals.
-[[noreturn]] void throwSizeOf(const SignalBase& signal, Index got, Index expected,
-                              const std::string& why);
+/// Names, for the thread it is made on, the operator entity whose computation runs: the checks
+/// below report its faults. Outside one (an op called directly) a failed check throws
+/// sot::Error with the same text instead.
+class FaultTarget {
+ public:
+  explicit FaultTarget(Entity& entity) noexcept;
+  ~FaultTarget();
+  FaultTarget(const FaultTarget&) = delete;
+  FaultTarget& operator=(const FaultTarget&) = delete;
 
-/// For variadic operators, whose inputs are numbered: "sinI has size GOT, expected EXPECTED
-/// (the size of sinREF)".
-[[noreturn]] void throwInputSize(std::size_t input, Index got, Index expected,
-                                 std::size_t reference);
-/// For products: "sinI has ROWS rows, expected COLS (the columns of sinPREV)".
-[[noreturn]] void throwProductShape(std::size_t input, Index rows, Index cols,
-                                    std::size_t previous);
+ private:
+  Entity* previous_;
+};
 
-inline void requireSize(const char* signal, const Vector& v, Index n, const char* hint = "") {
-  if (v.size() != n) throwSize(signal, v.size(), n, hint);
+/// Reports "MESSAGE" as a fault of the computing operator's signal `signal` (its short name);
+/// returns false, for `if (!check) return;`.
+bool fail(const char* signal, const char* format, ...) __attribute__((format(printf, 2, 3)));
+
+/// "size GOT, expected EXPECTED" (and ` (HINT)` when a hint is given).
+bool failSize(const char* signal, Index got, Index expected, const char* hint = "");
+/// "ROWSxCOLS, expected EROWSxECOLS".
+bool failShape(const char* signal, Index rows, Index cols, Index erows, Index ecols);
+/// "SIZE UNIT: the selection [START, END) needs END".
+bool failRange(const char* signal, Index size, Range range, const char* unit = "elements");
+/// For variadic operators, whose inputs are numbered: sinI, "size GOT, expected EXPECTED (the
+/// size of sinREF)".
+bool failInputSize(std::size_t input, Index got, Index expected, std::size_t reference);
+/// For products: sinI, "ROWS rows, expected COLS (the columns of sinPREV)".
+bool failProductShape(std::size_t input, Index rows, Index cols, std::size_t previous);
+
+inline bool requireSize(const char* signal, const Vector& v, Index n, const char* hint = "") {
+  return v.size() == n || failSize(signal, v.size(), n, hint);
 }
-inline void requireShape(const char* signal, const Matrix& m, Index rows, Index cols) {
-  if (m.rows() != rows || m.cols() != cols) throwShape(signal, m.rows(), m.cols(), rows, cols);
+inline bool requireShape(const char* signal, const Matrix& m, Index rows, Index cols) {
+  return (m.rows() == rows && m.cols() == cols) ||
+         failShape(signal, m.rows(), m.cols(), rows, cols);
 }
-inline void requireRange(const char* signal, Index size, Range range,
+inline bool requireRange(const char* signal, Index size, Range range,
                          const char* unit = "elements") {
-  if (range.end > size) throwRange(signal, size, range, unit);
+  return range.end <= size || failRange(signal, size, range, unit);
 }
-
-/// Rethrows an error raised by an operator's computation with the entity's name before the
-/// signal it starts with: "sin has size 5, ..." becomes "sel.sin has size 5, ...".
-[[noreturn]] void rethrowFor(const Entity& entity, const Error& error);
 
 /// [start, end) from command arguments or a param; throws naming `what` unless
 /// 0 <= start <= end.

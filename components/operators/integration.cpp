@@ -25,8 +25,11 @@ ParamSchema Integrator::paramSchema() {
 }
 
 void Integrator::configure(const Params& params) {
-  if (params.has("initial")) sout_.write(params.getVector("initial"), kNever);
+  initial_ = params.has("initial") ? params.getVector("initial") : Vector();
+  reset();
 }
+
+void Integrator::reset() { sout_.write(initial_, kNever); }
 
 Params Integrator::currentParams() const {
   Params p;
@@ -39,7 +42,9 @@ void Integrator::tick(const TickContext& ctx) {
   Vector& s = sout_.mutableValue();
   if (s.size() == 0) s.setZero(x.size());  // no initial value: the first tick sizes it
   if (s.size() != x.size()) {
-    throwSizeOf(sin_, x.size(), s.size(), "the size of " + sout_.fullName());
+    reportFault(&sin_, ErrorCode::InvalidArgument, "size %lld, expected %lld (the size of sout)",
+                static_cast<long long>(x.size()), static_cast<long long>(s.size()));
+    return;
   }
   s += ctx.period * x;
   sout_.commit(ctx.time);
@@ -50,6 +55,11 @@ void Integrator::tick(const TickContext& ctx) {
 Derivator::Derivator(const std::string& name) : Entity(name) {
   setPeriodic(true);
   evaluateEachTick(sample_);
+}
+
+void Derivator::reset() {
+  memory_.write(Vector(), kNever);
+  period_ = 0.0;
 }
 
 void Derivator::tick(const TickContext& ctx) {
@@ -66,7 +76,10 @@ void Derivator::derivative(Vector& y, Time t) {
   }
   const Vector& previous = memory_.value();
   if (previous.size() != x.size()) {
-    throwSizeOf(sin_, x.size(), previous.size(), "its size at the previous tick");
+    reportFault(&sin_, ErrorCode::InvalidArgument,
+                "size %lld, expected %lld (its size at the previous tick)",
+                static_cast<long long>(x.size()), static_cast<long long>(previous.size()));
+    return;
   }
   y = (x - previous) / period_;
 }

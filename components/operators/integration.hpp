@@ -29,11 +29,14 @@ class Integrator : public Entity {
   /// The current state as `initial`: reloading an export resumes where the integral is.
   Params currentParams() const override;
   void tick(const TickContext& ctx) override;
+  /// Back to `initial`.
+  void reset() override;
 
  protected:
   void configure(const Params& params) override;
 
  private:
+  Vector initial_;  ///< as configured; empty: zero of sin's size at the first tick
   Input<Vector> sin_{this, "sin"};
   Output<Vector> sout_{this, "sout"};
   Output<Vector> derivative_{
@@ -53,6 +56,8 @@ class Derivator : public Entity {
 
   explicit Derivator(const std::string& name);
   void tick(const TickContext& ctx) override;
+  /// Forgets the previous sample: the next tick outputs zero again.
+  void reset() override;
 
  private:
   void derivative(Vector& y, Time t);

@@ -29,13 +29,18 @@ void JointLimitator::computeControl(Vector& u, Time t) {
   const Vector& lower = lowerJl_(t);
   const Vector& in = controlIN_(t);
   const Eigen::Index n = q.size();
-  if (upper.size() != n) throwSizeOf(upperJl_, upper.size(), n, "the size of " + joint_.fullName());
-  if (lower.size() != n) throwSizeOf(lowerJl_, lower.size(), n, "the size of " + joint_.fullName());
+  for (const Input<Vector>* limit : {&upperJl_, &lowerJl_}) {
+    if (limit->value().size() != n) {
+      reportFault(limit, ErrorCode::InvalidArgument, "size %lld, expected %lld (the size of joint)",
+                  static_cast<long long>(limit->value().size()), static_cast<long long>(n));
+      return;
+    }
+  }
   if (in.size() > n) {
-    throw Error(ErrorCode::InvalidArgument, controlIN_.fullName() + " has size " +
-                                                std::to_string(in.size()) + ", expected at most " +
-                                                std::to_string(n) + " (the size of " +
-                                                joint_.fullName() + ")");
+    reportFault(&controlIN_, ErrorCode::InvalidArgument,
+                "size %lld, expected at most %lld (the size of joint)",
+                static_cast<long long>(in.size()), static_cast<long long>(n));
+    return;
   }
   const Eigen::Index offset = n - in.size();
   u.resize(in.size());
@@ -44,6 +49,18 @@ void JointLimitator::computeControl(Vector& u, Time t) {
     const double next = q(j) + dt_ * in(i);
     const bool leaves = (in(i) > 0 && next > upper(j)) || (in(i) < 0 && next < lower(j));
     u(i) = leaves ? 0.0 : in(i);
+  }
+}
+
+void JointLimitator::validate(ValidationContext& ctx) const {
+  const Vector* q = ValidationContext::known(joint_);
+  if (q == nullptr) return;
+  for (const Input<Vector>* limit : {&upperJl_, &lowerJl_}) {
+    const Vector* v = ValidationContext::known(*limit);
+    if (v != nullptr && v->size() != q->size()) {
+      ctx.fail(*limit, "has size " + std::to_string(v->size()) + ", expected " +
+                           std::to_string(q->size()) + " (the size of joint)");
+    }
   }
 }
 

@@ -21,6 +21,7 @@ class JointLimitator : public Entity {
 
  protected:
   void configure(const Params& params) override;
+  void validate(ValidationContext& ctx) const override;
 
  private:
   void computeControl(Vector& u, Time t);

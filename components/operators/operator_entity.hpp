@@ -13,8 +13,8 @@
 //   static constexpr const char* kType, kDoc;          factory name and documentation
 //   void operator()(const In&, Out&);                  the computation, into a sized output
 // and, when it has a configuration, hides the defaults of OpBase: params (its ParamSchema),
-// configure, exportParams and addCommands. Its errors name the signal by its short name ("sin
-// has size 5, expected 6"); the entity puts its own name in front.
+// configure, exportParams and addCommands. Its failed checks (checks.hpp) report faults of the
+// entity's signal named by its short name ("sin": "size 5, expected 6") and return early.
 
 namespace sot::operators {
 
@@ -73,14 +73,11 @@ class OperatorEntity : public Entity {
     bind();
     op_.addCommands(*this);
   }
-  /// Runs the op, naming this entity in its errors.
+  /// Runs the op, its failed checks reported as this entity's faults.
   template <class... Args>
   void run(Args&&... args) {
-    try {
-      op_(std::forward<Args>(args)...);
-    } catch (const Error& e) {
-      rethrowFor(*this, e);
-    }
+    const FaultTarget target(*this);
+    op_(std::forward<Args>(args)...);
   }
 
   Op op_;

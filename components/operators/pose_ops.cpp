@@ -17,23 +17,22 @@ constexpr double kMinDeterminant = 1e-12;
 
 Rotation QuaternionCode::decode(const Fixed<4>& q, const char* signal) {
   if (!(q.norm() >= kMinQuaternionNorm)) {
-    throw Error(ErrorCode::InvalidArgument,
-                std::string(signal) + ": the quaternion (qw, qx, qy, qz) is zero, expected a " +
-                    "unit quaternion");
+    fail(signal, "the quaternion (qw, qx, qy, qz) is zero, expected a unit quaternion");
+    return Rotation::Identity();
   }
   return quaternionToRotation(q);
 }
 
 void InverseOfMatrixHomo::operator()(const Homogeneous& m, Homogeneous& y) const {
   if (m.row(3) != Eigen::RowVector4d(0, 0, 0, 1)) {
-    throw Error(ErrorCode::InvalidArgument,
-                "sin is not a homogeneous matrix: its last row is not (0, 0, 0, 1)");
+    fail("sin", "not a homogeneous matrix: its last row is not (0, 0, 0, 1)");
+    return;
   }
   const Eigen::Matrix3d a = m.topLeftCorner<3, 3>();
   const double det = a.determinant();
   if (!(std::abs(det) >= kMinDeterminant)) {
-    throw Error(ErrorCode::InvalidArgument,
-                "sin is not invertible: its 3x3 part has determinant " + toString(det));
+    fail("sin", "not invertible: its 3x3 part has determinant %g", det);
+    return;
   }
   const Eigen::Matrix3d inv = a.inverse();
   y.setIdentity();

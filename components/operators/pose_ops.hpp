@@ -57,7 +57,7 @@ struct PoseToHomo : OpBase {
   using Out = Homogeneous;
   static constexpr Shape kIn{3 + Code::kSize};
   void operator()(const Vector& x, Homogeneous& m) const {
-    requireSize("sin", x, 3 + Code::kSize, Code::kPoseLayout);
+    if (!requireSize("sin", x, 3 + Code::kSize, Code::kPoseLayout)) return;
     m.setIdentity();
     m.topLeftCorner<3, 3>() = Code::decode(x.tail<Code::kSize>(), "sin");
     m.topRightCorner<3, 1>() = x.head<3>();
@@ -71,7 +71,7 @@ struct RotationToCode : OpBase {
   using Out = Vector;
   static constexpr Shape kIn{3, 3};
   void operator()(const Matrix& x, Vector& y) const {
-    requireShape("sin", x, 3, 3);
+    if (!requireShape("sin", x, 3, 3)) return;
     y = Code::encode(Rotation(x));
   }
 };
@@ -83,7 +83,7 @@ struct CodeToRotation : OpBase {
   using Out = Matrix;
   static constexpr Shape kIn{Code::kSize};
   void operator()(const Vector& x, Matrix& y) const {
-    requireSize("sin", x, Code::kSize, Code::kLayout);
+    if (!requireSize("sin", x, Code::kSize, Code::kLayout)) return;
     y = Code::decode(x, "sin");
   }
 };
@@ -95,7 +95,7 @@ struct Recode : OpBase {
   using Out = Vector;
   static constexpr Shape kIn{From::kSize};
   void operator()(const Vector& x, Vector& y) const {
-    requireSize("sin", x, From::kSize, From::kLayout);
+    if (!requireSize("sin", x, From::kSize, From::kLayout)) return;
     y = To::encode(From::decode(x, "sin"));
   }
 };
@@ -107,7 +107,7 @@ struct PoseRecode : OpBase {
   using Out = Vector;
   static constexpr Shape kIn{3 + From::kSize};
   void operator()(const Vector& x, Vector& y) const {
-    requireSize("sin", x, 3 + From::kSize, From::kPoseLayout);
+    if (!requireSize("sin", x, 3 + From::kSize, From::kPoseLayout)) return;
     y.resize(3 + To::kSize);
     y.head<3>() = x.head<3>();
     y.tail<To::kSize>() = To::encode(From::decode(x.tail<From::kSize>(), "sin"));

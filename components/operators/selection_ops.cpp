@@ -59,7 +59,7 @@ void SelecOfVector::operator()(const Vector& x, Vector& y) const {
   }
   Index total = 0;
   for (const Range& r : ranges_) {
-    requireRange("sin", x.size(), r);
+    if (!requireRange("sin", x.size(), r)) return;
     total += r.size();
   }
   y.resize(total);
@@ -90,8 +90,9 @@ void SelecOfMatrix::exportParams(Params& p) const {
 void SelecOfMatrix::operator()(const Matrix& x, Matrix& y) const {
   const Range r = rows_.over(x.rows());
   const Range c = cols_.over(x.cols());
-  requireRange("sin", x.rows(), r, "rows");
-  requireRange("sin", x.cols(), c, "columns");
+  if (!requireRange("sin", x.rows(), r, "rows") || !requireRange("sin", x.cols(), c, "columns")) {
+    return;
+  }
   y = x.block(r.start, c.start, r.size(), c.size());
 }
 
@@ -115,8 +116,10 @@ void SelecColumnOfMatrix::exportParams(Params& p) const {
 void SelecColumnOfMatrix::operator()(const Matrix& x, Vector& y) const {
   const Range r = rows_.over(x.rows());
   const Index c = column_.index;
-  requireRange("sin", x.rows(), r, "rows");
-  requireRange("sin", x.cols(), {c, c + 1}, "columns");
+  if (!requireRange("sin", x.rows(), r, "rows") ||
+      !requireRange("sin", x.cols(), {c, c + 1}, "columns")) {
+    return;
+  }
   y = x.col(c).segment(r.start, r.size());
 }
 
@@ -128,7 +131,7 @@ void ComponentOfVector::params(ParamSchema& s) {
 
 void ComponentOfVector::operator()(const Vector& x, double& y) const {
   const Index i = index_.index;
-  requireRange("sin", x.size(), {i, i + 1});
+  if (!requireRange("sin", x.size(), {i, i + 1})) return;
   y = x(i);
 }
 

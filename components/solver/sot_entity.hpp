@@ -30,6 +30,9 @@ class Sot : public Entity {
   Params currentParams() const override;
   /// Pushes the tasks the `stack` param names.
   void resolve() override;
+  void validate(ValidationContext& ctx) const override;
+  /// Forgets the warm start: the next solve starts its active sets empty.
+  void reset() override;
 
   /// Appends a task below the others. Throws sot::Error naming the task when it is unknown,
   /// already in the stack, or lacks the outputs.
@@ -56,8 +59,11 @@ class Sot : public Entity {
   /// Re-declares control's dependencies (the task inputs) and resets the warm start.
   void stackChanged();
   void computeControl(Vector& u, Time t);
-  bool buildLimits(Time t);
-  void checkTask(const Slot& slot, const Matrix& J, const Vector& lower, const Vector& upper) const;
+  /// Fills the limits level; `limited` tells whether there is one. False after a fault.
+  bool buildLimits(Time t, bool& limited);
+  /// An optional input (empty: unused) of size nv without NaN; false after a fault.
+  bool optionalFits(const Input<Vector>& in);
+  bool checkTask(const Slot& slot, const Matrix& J, const Vector& lower, const Vector& upper);
   /// The report of task i of the last solve, null when there is none.
   const LevelReport* taskReport(std::size_t i) const;
   void fillReports(Vector& out, Time t, double (*field)(const LevelReport&));

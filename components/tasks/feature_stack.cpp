@@ -9,16 +9,10 @@ namespace sot::tasks {
 
 namespace {
 
-std::string sizeText(Eigen::Index n) { return std::to_string(n); }
-
 /// Whether `feature` has an output `name` of type `type`.
 bool hasOutput(const Entity& feature, const char* name, ValueType type) {
   const SignalBase* s = feature.findSignal(name);
   return s != nullptr && s->direction() == Direction::Out && s->type() == type;
-}
-
-[[noreturn]] void throwSize(const std::string& feature, const std::string& what) {
-  throw Error(ErrorCode::InvalidArgument, "feature " + feature + ": " + what);
 }
 
 }  // namespace
@@ -201,12 +195,19 @@ void FeatureStack::stackJacobian(Matrix& out, Time t) const {
     const Matrix& j = (*s->jacobian)(t);
     const Eigen::Index m = (*s->error)(t).size();
     if (j.rows() != m) {
-      throwSize(s->feature,
-                "jacobian has " + sizeText(j.rows()) + " rows but error has size " + sizeText(m));
+      owner_.reportFault(s->jacobian.get(), ErrorCode::InvalidArgument,
+                         "feature %s: jacobian has %lld rows but error has size %lld",
+                         s->feature.c_str(), static_cast<long long>(j.rows()),
+                         static_cast<long long>(m));
+      return;
     }
     if (cols >= 0 && j.cols() != cols) {
-      throwSize(s->feature, "jacobian has " + sizeText(j.cols()) + " columns, expected " +
-                                sizeText(cols) + " as the features before it");
+      owner_.reportFault(s->jacobian.get(), ErrorCode::InvalidArgument,
+                         "feature %s: jacobian has %lld columns, expected %lld as the features "
+                         "before it",
+                         s->feature.c_str(), static_cast<long long>(j.cols()),
+                         static_cast<long long>(cols));
+      return;
     }
     cols = j.cols();
     rows += m;
@@ -234,8 +235,11 @@ void FeatureStack::stackErrordot(Vector& out, Time t) const {
     if (s->errordot && s->errordot->source() != nullptr) {
       const Vector& d = (*s->errordot)(t);
       if (d.size() != n) {
-        throwSize(s->feature,
-                  "errordot has size " + sizeText(d.size()) + " but error has size " + sizeText(n));
+        owner_.reportFault(s->errordot.get(), ErrorCode::InvalidArgument,
+                           "feature %s: errordot has size %lld but error has size %lld",
+                           s->feature.c_str(), static_cast<long long>(d.size()),
+                           static_cast<long long>(n));
+        return;
       }
       out.segment(row, n) = d;
     } else {

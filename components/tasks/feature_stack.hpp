@@ -40,7 +40,8 @@ class FeatureStack {
   std::vector<SignalBase*> errorAndErrordotInputs() const;
 
   /// Tick path: write the stacked values at time t into `out`, resized only when a feature's
-  /// size changed. Throw sot::Error naming the feature on inconsistent sizes.
+  /// size changed. Inconsistent sizes are reported as a fault of the owner, naming its input
+  /// and the feature, and leave `out` as it was.
   void stackError(Vector& out, Time t) const;
   void stackJacobian(Matrix& out, Time t) const;
   /// A feature without errordot contributes zeros.

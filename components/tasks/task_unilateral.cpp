@@ -14,28 +14,30 @@ bool isFree(double bound) {
   return !std::isfinite(bound) || std::abs(bound) >= TaskUnilateral::kFreeBound;
 }
 
-void checkSize(const Vector& bound, const char* name, Eigen::Index m) {
-  if (bound.size() != 0 && bound.size() != m) {
-    throw Error(ErrorCode::InvalidArgument,
-                std::string(name) + " has size " + std::to_string(bound.size()) +
-                    " but the stacked error has size " + std::to_string(m) +
-                    " (an empty bound leaves that side free)");
-  }
-}
+}  // namespace
 
-void checkOrder(const Vector& inf, const Vector& sup) {
-  if (inf.size() == 0 || sup.size() == 0) return;
-  for (Eigen::Index i = 0; i < inf.size(); ++i) {
-    if (!isFree(inf[i]) && !isFree(sup[i]) && inf[i] > sup[i]) {
-      throw Error(ErrorCode::InvalidArgument, "positionInf[" + std::to_string(i) +
-                                                  "] = " + toString(Value(inf[i])) +
-                                                  " is above positionSup[" + std::to_string(i) +
-                                                  "] = " + toString(Value(sup[i])));
+bool TaskUnilateral::checkBounds(const Vector& inf, const Vector& sup, Eigen::Index m) {
+  for (const Input<Vector>* in : {&positionInf_, &positionSup_}) {
+    const Eigen::Index n = in->value().size();
+    if (n != 0 && n != m) {
+      reportFault(in, ErrorCode::InvalidArgument,
+                  "size %lld but the stacked error has size %lld (an empty bound leaves that "
+                  "side free)",
+                  static_cast<long long>(n), static_cast<long long>(m));
+      return false;
     }
   }
+  if (inf.size() == 0 || sup.size() == 0) return true;
+  for (Eigen::Index i = 0; i < inf.size(); ++i) {
+    if (!isFree(inf[i]) && !isFree(sup[i]) && inf[i] > sup[i]) {
+      reportFault(&positionInf_, ErrorCode::InvalidArgument,
+                  "positionInf[%lld] = %g is above positionSup[%lld] = %g",
+                  static_cast<long long>(i), inf[i], static_cast<long long>(i), sup[i]);
+      return false;
+    }
+  }
+  return true;
 }
-
-}  // namespace
 
 TaskUnilateral::TaskUnilateral(const std::string& name) : FeatureTask(name) {
   TaskUnilateral::rewire();
@@ -60,9 +62,7 @@ void TaskUnilateral::computeBound(Vector& out, Time t, bool lower) {
   const Vector& inf = positionInf_(t);
   const Vector& sup = positionSup_(t);
   const double gain = controlGain_(t);
-  checkSize(inf, "positionInf", e.size());
-  checkSize(sup, "positionSup", e.size());
-  checkOrder(inf, sup);
+  if (!checkBounds(inf, sup, e.size())) return;
   const Vector& bound = lower ? inf : sup;
   const double free =
       lower ? -std::numeric_limits<double>::infinity() : std::numeric_limits<double>::infinity();

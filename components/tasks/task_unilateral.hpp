@@ -27,6 +27,8 @@ class TaskUnilateral : public FeatureTask {
 
  private:
   void computeBound(Vector& out, Time t, bool lower);
+  /// Sizes and order of the bounds; false after reporting a fault.
+  bool checkBounds(const Vector& inf, const Vector& sup, Eigen::Index m);
 
   Input<Vector> positionInf_{this, "positionInf", Vector()};
   Input<Vector> positionSup_{this, "positionSup", Vector()};

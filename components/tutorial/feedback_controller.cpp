@@ -14,10 +14,20 @@ void FeedbackController::computeForce(double& force, Time t) {
   const Vector& x = state_(t);
   const Vector& k = gain_(t);
   if (x.size() != k.size()) {
-    throw Error(ErrorCode::InvalidArgument, "gain has size " + std::to_string(k.size()) +
-                                                " but state has size " + std::to_string(x.size()));
+    reportFault(&gain_, ErrorCode::InvalidArgument, "size %lld, expected %lld (the size of state)",
+                static_cast<long long>(k.size()), static_cast<long long>(x.size()));
+    return;
   }
   force = -k.dot(x);
+}
+
+void FeedbackController::validate(ValidationContext& ctx) const {
+  const Vector* x = ValidationContext::known(state_);
+  const Vector* k = ValidationContext::known(gain_);
+  if (x != nullptr && k != nullptr && x->size() != k->size()) {
+    ctx.fail(gain_, "has size " + std::to_string(k->size()) + ", expected size " +
+                        std::to_string(x->size()) + " (the size of " + state_.fullName() + ")");
+  }
 }
 
 }  // namespace sot::tutorial

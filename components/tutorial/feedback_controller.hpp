@@ -11,6 +11,7 @@ class FeedbackController : public Entity {
   static constexpr const char* kDoc = "Feedback controller: force = -gain . state";
 
   explicit FeedbackController(const std::string& name);
+  void validate(ValidationContext& ctx) const override;
 
  private:
   void computeForce(double& force, Time t);

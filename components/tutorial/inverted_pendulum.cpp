@@ -40,8 +40,11 @@ void InvertedPendulum::configure(const Params& params) {
   params_.cartMass = params.getDouble("cart_mass");
   params_.pendulumMass = params.getDouble("pendulum_mass");
   params_.length = params.getDouble("length");
-  state_.write(params.getVector("state"), kNever);
+  initial_ = params.getVector("state");
+  reset();
 }
+
+void InvertedPendulum::reset() { state_.write(initial_, kNever); }
 
 Params InvertedPendulum::currentParams() const {
   Params p;

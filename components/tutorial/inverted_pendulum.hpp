@@ -21,6 +21,8 @@ class InvertedPendulum : public Entity {
   Params currentParams() const override;
 
   void tick(const TickContext& ctx) override;
+  /// Back to the configured state.
+  void reset() override;
   /// Integrates over dt at the state's next time step (upstream's incr).
   void incr(double dt);
 
@@ -34,6 +36,7 @@ class InvertedPendulum : public Entity {
   static double positive(const char* what, double value);
 
   PendulumParameters params_;
+  Vector initial_ = Vector::Zero(4);
   Input<double> force_{this, "force", 0.0};
   Output<Vector> state_{this, "state", Shape{4}};
 };

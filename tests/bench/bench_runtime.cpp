@@ -104,7 +104,7 @@ void benchRuntime(benchmark::State& state, Shape shape, sot::BatchTiming timing)
   Runtime rt(makeGraph(shape), options);
   for (auto _ : state) {
     if (!rt.runBatch(kBatch)) {
-      state.SkipWithError(rt.status().fault.data());
+      state.SkipWithError(faultText(rt.status().fault).c_str());
       return;
     }
     benchmark::ClobberMemory();

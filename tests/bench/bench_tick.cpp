@@ -86,12 +86,12 @@ void benchGraph(benchmark::State& state) {
 void benchRuntime(benchmark::State& state) {
   sot::Runtime rt(loadHumanoid());
   if (!rt.runBatch(kWarmUp)) {
-    state.SkipWithError(rt.status().fault.data());
+    state.SkipWithError(faultText(rt.status().fault).c_str());
     return;
   }
   for (auto _ : state) {
     if (!rt.runBatch(kRuntimeBatch)) {
-      state.SkipWithError(rt.status().fault.data());
+      state.SkipWithError(faultText(rt.status().fault).c_str());
       return;
     }
     benchmark::ClobberMemory();

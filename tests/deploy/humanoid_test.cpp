@@ -47,7 +47,7 @@ TEST_F(HumanoidDeployment, FeetStayCoMHoldsHandTracksAndLimitsHoldFor10s) {
       worstLimit = std::max({worstLimit, lower(i) - q(i), q(i) - upper(i)});
     }
   });
-  ASSERT_TRUE(ok) << rt.status().fault.data();
+  ASSERT_TRUE(ok) << faultText(rt.status().fault).c_str();
   // The solver keeps J qdot exactly; what moves a foot is the device's Euler step (second order
   // in dt), which the feet tasks' gain corrects at once: micrometres.
   EXPECT_LT(worstFoot, 1e-5) << "the feet must not move";
@@ -118,7 +118,7 @@ Safety runTenSeconds(std::unique_ptr<Graph> graph,
     }
     also(g, tick);
   });
-  EXPECT_TRUE(ok) << rt.status().fault.data();
+  EXPECT_TRUE(ok) << faultText(rt.status().fault).c_str();
   return s;
 }
 

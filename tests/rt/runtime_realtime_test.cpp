@@ -204,7 +204,7 @@ TEST(rt_runtime, StatusSnapshotsAreConsistent) {
       const RuntimeStatus s = rt.status();
       ++reads;
       if (s.time != static_cast<double>(s.tick) * kPeriod || s.period != kPeriod ||
-          s.state != RunState::Running || s.faulted || s.fault[0] != '\0') {
+          s.state != RunState::Running || s.faulted || !s.fault.empty()) {
         ++inconsistent;
       }
       if (s.tick < lastTick || s.boundary < lastBoundary) ++backwards;

@@ -179,7 +179,7 @@ TEST(rt_runtime, FaultLatchesTicksStopAndClearFaultRecovers) {
   rt.execute([](Graph& g) { g.pool.entity("K").signal("gain").setValue(Value(Vector::Ones(3))); });
   ASSERT_TRUE(waitUntil([&] { return rt.status().faulted; }));
   const RuntimeStatus faulted = rt.status();
-  EXPECT_STREQ(faulted.fault.data(), "signal K.force: gain has size 3 but state has size 4");
+  EXPECT_STREQ(faultText(faulted.fault).c_str(), "signal K.force: gain has size 3 but state has size 4");
   std::this_thread::sleep_for(30ms);
   EXPECT_EQ(rt.status().tick, faulted.tick) << "ticks stop advancing";
   EXPECT_EQ(rt.stats().ticks, static_cast<std::uint64_t>(faulted.tick));
@@ -195,7 +195,7 @@ TEST(rt_runtime, FaultLatchesTicksStopAndClearFaultRecovers) {
   rt.stop();
   const RuntimeStatus s = rt.status();
   EXPECT_FALSE(s.faulted);
-  EXPECT_STREQ(s.fault.data(), "");
+  EXPECT_STREQ(faultText(s.fault).c_str(), "");
   // The faulted tick integrated nothing and was computed again after the clear.
   const tutorial::State got = rt.execute([](Graph& g) { return pendulumState(g); });
   EXPECT_LT((got - directPendulum(initial, s.tick, kPeriod)).cwiseAbs().maxCoeff(), kTolerance);

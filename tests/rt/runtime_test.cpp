@@ -62,7 +62,7 @@ TEST(rt_runtime, RefusesBadGraphsAndOptions) {
   EXPECT_EQ(s.tick, 0);
   EXPECT_EQ(s.period, kPeriod);
   EXPECT_FALSE(s.faulted);
-  EXPECT_STREQ(s.fault.data(), "");
+  EXPECT_STREQ(faultText(s.fault).c_str(), "");
   EXPECT_STREQ(runStateName(RunState::Paused), "paused");
 }
 
@@ -152,7 +152,7 @@ TEST(rt_runtime, ARequestThatChangesTheGraphRecompilesTheSchedule) {
   ASSERT_TRUE(rt.runBatch(10));
   // What a command that plugs does (Task.add, SOT.push): the schedule goes stale.
   rt.execute([](Graph& g) { g.pool.plug("K.force", "IP.force"); });
-  ASSERT_TRUE(rt.runBatch(10)) << rt.status().fault.data();
+  ASSERT_TRUE(rt.runBatch(10)) << faultText(rt.status().fault).c_str();
   EXPECT_FALSE(rt.status().faulted);
   EXPECT_EQ(rt.status().tick, 20);
 }
@@ -222,13 +222,13 @@ TEST(rt_runtime, FaultStopsABatch) {
   // that does not compile (a scheduled signal reading an unplugged input) faults at the next
   // tick.
   rt.execute([](Graph& g) { g.pool.create(tutorialFactory(), "FeedbackController", "K2"); });
-  EXPECT_TRUE(rt.runBatch(1)) << rt.status().fault.data();
+  EXPECT_TRUE(rt.runBatch(1)) << faultText(rt.status().fault).c_str();
   rt.execute([](Graph& g) {
     g.scheduler.addSignal(
         g.pool.create(tutorialFactory(), "FeedbackController", "K3").signal("force"));
   });
   EXPECT_FALSE(rt.runBatch(1));
-  EXPECT_STREQ(rt.status().fault.data(), "the graph changed since compile()");
+  EXPECT_STREQ(faultText(rt.status().fault).c_str(), "the graph changed since compile()");
   rt.execute([](Graph& g) {
     g.pool.remove("K3");
     g.scheduler.compile();

@@ -72,7 +72,7 @@ class ApiServer : public ::testing::Test {
     const std::int64_t before = runtime_->status().tick;
     std::this_thread::sleep_for(std::chrono::milliseconds(30));
     EXPECT_GT(runtime_->status().tick, before) << "the loop stopped ticking";
-    EXPECT_FALSE(runtime_->status().faulted) << runtime_->status().fault.data();
+    EXPECT_FALSE(runtime_->status().faulted) << faultText(runtime_->status().fault);
     EXPECT_EQ(http(port_, "GET", "/health").status, 200) << "the server stopped answering";
   }
 
@@ -83,7 +83,7 @@ class ApiServer : public ::testing::Test {
       std::this_thread::sleep_for(std::chrono::milliseconds(5));
     }
     EXPECT_GT(runtime_->status().tick, before) << "the loop stopped after " << after;
-    EXPECT_FALSE(runtime_->status().faulted) << after << ": " << runtime_->status().fault.data();
+    EXPECT_FALSE(runtime_->status().faulted) << after << ": " << faultText(runtime_->status().fault);
   }
 
   Factory factory_;

@@ -58,7 +58,8 @@ class WatchPool {
 };
 
 /// A WebSocket client's subscriptions: snapshots of their signals turned into signal.update
-/// notifications at each one's rate. Owned by the transport, one per connection.
+/// notifications at each one's rate, and the runtime.fault notification whenever a fault is
+/// latched or cleared. Owned by the transport, one per connection.
 class Subscriptions {
  public:
   Subscriptions(Runtime& runtime, const ApiOptions& options, WatchPool& pool);
@@ -73,17 +74,24 @@ class Subscriptions {
   bool empty() const;
 
   /// Appends the notifications due at `nowNs` (steady clock), each as (subscription, JSON
-  /// text): one per subscription whose period has elapsed and whose signals have a newer tick.
+  /// text): one per subscription whose period has elapsed and whose signals have a newer tick,
+  /// and runtime.fault (as kFaultNotification) when the runtime's fault changed since the last
+  /// poll. Poll every client, subscribed or not.
   void poll(std::int64_t nowNs, std::vector<std::pair<std::int64_t, std::string>>& out);
+  /// The key of the runtime.fault notification in poll's output (subscriptions count from 1).
+  static constexpr std::int64_t kFaultNotification = 0;
 
  private:
   struct Entry;
+  void pollFault(std::vector<std::pair<std::int64_t, std::string>>& out);
   Runtime& runtime_;
   const ApiOptions& options_;
   WatchPool& pool_;
   mutable std::mutex mutex_;
   std::vector<std::unique_ptr<Entry>> entries_;
   std::int64_t next_ = 1;
+  std::uint64_t faultsSeen_ = 0;  ///< the runtime's fault count at the last notification
+  bool faultShown_ = false;       ///< the last notification told of a fault
 };
 
 /// What the transport knows of the caller of one message.

@@ -29,16 +29,22 @@ Json runtimeInfo(Runtime& rt) {
               {"period", st.period},
               {"deployment", name},
               {"faulted", st.faulted}};
-  if (st.faulted) out["fault"] = std::string(st.fault.data());
+  if (st.faulted) out["fault"] = faultText(st.fault);
   return out;
 }
 
 Json runtimeStats(Runtime& rt) {
   const rt::TickStatsSummary s = rt.stats();
-  return {{"ticks", s.ticks},           {"overruns", s.overruns},
-          {"skipped", s.skipped},       {"requests", s.requests},
-          {"rejected", s.rejected},     {"compute_us", durations(s.wall)},
-          {"cpu_us", durations(s.cpu)}, {"publish_us", durations(s.publish)}};
+  const RuntimeStatus st = rt.status();
+  return {{"ticks", s.ticks},
+          {"overruns", s.overruns},
+          {"skipped", s.skipped},
+          {"requests", s.requests},
+          {"rejected", s.rejected},
+          {"compute_us", durations(s.wall)},
+          {"cpu_us", durations(s.cpu)},
+          {"publish_us", durations(s.publish)},
+          {"fault", st.faulted ? toJson(st.fault) : Json()}};
 }
 
 Json start(Runtime& rt) {
@@ -60,6 +66,14 @@ Json pause(Runtime& rt) {
     throw Error(ErrorCode::Busy, "the loop is not running: runtime.start first");
   }
   if (!rt.pause()) throw Error(ErrorCode::Busy, "the request queue is full: try again");
+  return tickResult(rt);
+}
+
+Json reset(Runtime& rt) {
+  if (rt.status().state == RunState::Running) {
+    throw Error(ErrorCode::Busy, "runtime.reset: the loop is running: runtime.pause first");
+  }
+  rt.reset();
   return tickResult(rt);
 }
 
@@ -356,6 +370,7 @@ MethodTable makeMethods(Runtime& rt, LiveDeployment& live, const Factory& factor
   write("runtime.start", [&rt](const Json&, Client&) { return start(rt); });
   write("runtime.pause", [&rt](const Json&, Client&) { return pause(rt); });
   write("runtime.step", [&rt](const Json& p, Client&) { return step(rt, p); });
+  write("runtime.reset", [&rt](const Json&, Client&) { return reset(rt); });
   read("factory.list", [&factory](const Json&, Client&) { return factoryToJson(factory); });
   read("entity.list", [&rt](const Json&, Client&) { return entityList(rt); });
   read("entity.describe", [&rt](const Json& p, Client&) { return entityDescribe(rt, p); });

@@ -51,7 +51,24 @@ struct Subscriptions::Entry {
 };
 
 Subscriptions::Subscriptions(Runtime& runtime, const ApiOptions& options, WatchPool& pool)
-    : runtime_(runtime), options_(options), pool_(pool) {}
+    : runtime_(runtime), options_(options), pool_(pool) {
+  // A client that connects during a fault is told at its first poll; one cleared before, never.
+  const RuntimeStatus st = runtime_.status();
+  faultsSeen_ = st.faulted ? st.faults - 1 : st.faults;
+}
+
+void Subscriptions::pollFault(std::vector<std::pair<std::int64_t, std::string>>& out) {
+  const RuntimeStatus st = runtime_.status();
+  if (st.faults == faultsSeen_ && st.faulted == faultShown_) return;
+  faultsSeen_ = st.faults;
+  faultShown_ = st.faulted;
+  const Json n = {
+      {"jsonrpc", "2.0"},
+      {"method", "runtime.fault"},
+      {"params",
+       {{"fault", st.faulted ? toJson(st.fault) : Json()}, {"tick", st.tick}, {"time", st.time}}}};
+  out.emplace_back(kFaultNotification, toText(n));
+}
 
 Subscriptions::~Subscriptions() = default;
 
@@ -100,6 +117,7 @@ bool Subscriptions::empty() const {
 void Subscriptions::poll(std::int64_t nowNs,
                          std::vector<std::pair<std::int64_t, std::string>>& out) {
   const std::lock_guard<std::mutex> lock(mutex_);
+  pollFault(out);
   // Read now: a deployment.load may have changed it since the subscription was made.
   const double period = runtime_.status().period;
   for (const auto& e : entries_) {

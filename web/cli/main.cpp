@@ -30,8 +30,9 @@ commands:
 
 exit codes:
   0   success
-  1   the run failed (a component fault, a file that cannot be written)
+  1   the command failed (a file that cannot be written, a call refused)
   2   the deployment does not validate (each error is printed on stderr)
+  3   `sot run`: a fault was latched during the run (printed on stderr)
   64  the command line is wrong
 
 environment:

@@ -10,8 +10,9 @@ namespace sot::cli {
 /// Exit codes of every subcommand (documented in `sot --help`).
 enum Exit : int {
   kOk = 0,
-  kFailure = 1,            ///< the run or the call failed (a fault, an I/O error)
+  kFailure = 1,            ///< the run or the call failed (an I/O error)
   kInvalidDeployment = 2,  ///< the descriptor does not validate
+  kFault = 3,              ///< a run during which a fault was latched
   kUsage = 64,             ///< unknown subcommand or option, missing argument
 };
 

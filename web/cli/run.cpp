@@ -40,8 +40,13 @@ for the signals named by --print (computed at every tick): the values once tick 
 time being k * period (a stored state is already integrated over tick k). The same deployment
 gives the same bytes on every run.
 
-Exit 0 on success, 1 when a component fault stopped the run, 2 when the deployment does not
-validate, 64 on a wrong command line (an unknown --print signal included).
+A fault (an entity that cannot compute: a wrong size, a non-finite value) is latched: the clock
+goes on, ticks are still counted and printed, but no signal is computed and each device runs
+its safe action (the kinematic Device holds its state). It is printed on stderr.
+
+Exit 0 on success, 3 when a fault was latched during the run (batch or real time), 2 when the
+deployment does not validate, 1 on an I/O error, 64 on a wrong command line (an unknown --print
+signal included).
 )";
 
 using Printed = std::vector<std::pair<std::string, SignalBase*>>;
@@ -100,13 +105,14 @@ int batch(std::unique_ptr<Graph> graph, const Options& o) {
   const bool ok = runtime.runBatch(ticks, [&](const Graph&, std::int64_t tick) {
     std::fputs(tickLine(tick, period, printed).c_str(), stdout);
   });
+  const int written = flushed("run");
   if (!ok) {
-    const RuntimeStatus st = runtime.status();
-    std::fprintf(stderr, "sot run: fault at tick %lld: %s\n", static_cast<long long>(st.tick),
-                 st.fault.data());
-    return kFailure;
+    const Fault f = runtime.status().fault;
+    std::fprintf(stderr, "sot run: fault latched at tick %lld: %s\n",
+                 static_cast<long long>(f.tick), f.empty() ? "(cleared)" : faultText(f).c_str());
+    return kFault;
   }
-  return flushed("run");
+  return written;
 }
 
 void drainLog(Runtime& runtime) {
@@ -207,9 +213,9 @@ int realTime(std::unique_ptr<Graph> graph, const Options& o, Session& session,
   printStats(runtime.stats());
   const RuntimeStatus st = runtime.status();
   if (!st.faulted) return kOk;
-  std::fprintf(stderr, "sot run: stopped in a fault at tick %lld: %s\n",
-               static_cast<long long>(st.tick), st.fault.data());
-  return kFailure;
+  std::fprintf(stderr, "sot run: stopped in a fault latched at tick %lld: %s\n",
+               static_cast<long long>(st.fault.tick), faultText(st.fault).c_str());
+  return kFault;
 }
 
 }  // namespace

@@ -399,8 +399,9 @@ void Server::Impl::stream() {
   streaming = false;
   for (auto& [hdl, peer] : peers) {
     if (peer->dropping) continue;
-    if (peer->subscriptions && !peer->subscriptions->empty()) {
-      streaming = true;
+    // Every client is polled: runtime.fault reaches those without subscriptions too.
+    if (peer->subscriptions) {
+      streaming = streaming || !peer->subscriptions->empty();
       updates.clear();
       peer->subscriptions->poll(now, updates);
       for (auto& [id, text] : updates) {

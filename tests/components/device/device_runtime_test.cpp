@@ -63,7 +63,7 @@ TEST_F(DeviceRuntimeTest, ANonFiniteControlFaultsTheRuntimeUntilCleared) {
   const RuntimeStatus s = rt.status();
   EXPECT_TRUE(s.faulted);
   EXPECT_EQ(s.tick, 5);
-  EXPECT_STREQ(s.fault.data(),
+  EXPECT_STREQ(faultText(s.fault).c_str(),
                "entity robot: signal robot.control: control[6] = inf is not finite; state kept, "
                "no integration until the fault is cleared");
   EXPECT_EQ(rt.execute([](Graph& g) { return stateOf(g); }), before);

@@ -71,7 +71,7 @@ TEST_F(IntegrationTest, IntegralsAndDifferencesOfSinesMatchTheirClosedForms) {
       }
       ++checked;
     });
-    EXPECT_TRUE(ok) << rt.status().fault.data();
+    EXPECT_TRUE(ok) << faultText(rt.status().fault).c_str();
     EXPECT_EQ(checked, 400);
   }
 }

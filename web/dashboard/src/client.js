@@ -20,6 +20,8 @@ export class TransportError extends Error {
 }
 
 const UPDATE = 'signal.update';
+// Server notifications other than updates, emitted as events of the same name.
+const NOTIFICATIONS = new Set(['runtime.fault']);
 const kMaxInFlight = 12;
 const kMaxBatch = 256;
 
@@ -134,6 +136,7 @@ export class SotClient extends EventTarget {
 
   dispatch(m) {
     if (m.method === UPDATE) return this.update(m.params);
+    if (NOTIFICATIONS.has(m.method) && m.id === undefined) return this.emit(m.method, m.params);
     // An error the server could not tie to a request (id null: too many calls waiting, a
     // malformed message) answers the oldest one waiting, which the server reads first.
     const id = m.id === null && m.error ? this.pending.keys().next().value : m.id;

@@ -1,5 +1,6 @@
 // The runtime panel: state, tick, time, compute time per tick, overruns and clients, polled once a
-// second; pause, step and resume; the log of errors and refusals.
+// second; pause, step, resume and reset; a banner while a fault is latched (from the runtime.fault
+// notification and the polled stats); the log of errors and refusals.
 
 import {el} from './dom.js';
 import {formatNumber} from '../lib/values.js';
@@ -23,10 +24,11 @@ export function createRuntimePanel(root, ctx) {
   const step = el('button', {type: 'button', text: 'Step'});
   const ticks = el('input', {type: 'number', min: 1, max: 10000, value: 1, style: 'width: 6em', 'aria-label': 'ticks per step'});
   const resume = el('button', {type: 'button', text: 'Resume'});
-  const fault = el('div', {class: 'error', style: 'padding: 0 8px'});
+  const reset = el('button', {type: 'button', text: 'Reset', title: 'runtime.reset: every entity back to its initial state (paused only)'});
+  const fault = el('div', {class: 'fault-banner', role: 'alert', hidden: true});
   const logView = el('div', {class: 'log', role: 'log'});
   root.append(el('div', {class: 'column'},
-      el('div', {class: 'toolbar'}, el('strong', {text: 'Loop'}), pause, step, ticks, el('span', {text: 'ticks'}), resume),
+      el('div', {class: 'toolbar'}, el('strong', {text: 'Loop'}), pause, step, ticks, el('span', {text: 'ticks'}), resume, reset),
       fault, el('div', {class: 'stats'}, ...boxes), el('div', {class: 'toolbar'}, el('strong', {text: 'Log'}),
           el('button', {type: 'button', text: 'Clear', onclick: () => logView.replaceChildren()})), logView));
 
@@ -51,7 +53,7 @@ export function createRuntimePanel(root, ctx) {
     fields.tick.textContent = String(info.tick);
     fields.time.textContent = info.time.toFixed(3);
     fields.period.textContent = formatNumber(info.period * 1000);
-    fault.textContent = info.faulted ? `fault: ${info.fault}` : '';
+    if (!info.faulted) showFault(null);
     root.dataset.state = state;
     const header = document.getElementById('clock');
     if (header) header.textContent = `${state} · tick ${info.tick} · t = ${info.time.toFixed(2)} s`;
@@ -59,7 +61,22 @@ export function createRuntimePanel(root, ctx) {
     if (deployment) deployment.textContent = info.deployment;
   }
 
+  // The latched fault ({code, message, entity, signal, tick, text}) or null.
+  let shown = '';
+  function showFault(f) {
+    const where = f && f.entity ? (f.signal ? `${f.entity}.${f.signal}` : f.entity) : '';
+    const text = f ? `Fault at tick ${f.tick ?? '—'}${where ? ` in ${where}` : ''}: ${f.message} ` +
+      '— the clock goes on, devices hold; fix the cause, then Resume clears it' : '';
+    fault.hidden = !f;
+    fault.textContent = text;
+    fault.dataset.entity = f && f.entity ? f.entity : '';
+    fault.dataset.signal = f && f.signal ? f.signal : '';
+    if (f && text !== shown) ctx.log.add('error', `fault: ${f.text || f.message}`);
+    shown = text;
+  }
+
   function showStats(stats) {
+    if (stats.fault !== undefined) showFault(stats.fault);
     fields.p50.textContent = formatNumber(stats.compute_us.p50);
     fields.p99.textContent = formatNumber(stats.compute_us.p99);
     fields.max.textContent = formatNumber(stats.compute_us.max);
@@ -81,6 +98,8 @@ export function createRuntimePanel(root, ctx) {
   pause.addEventListener('click', () => act('runtime.pause'));
   resume.addEventListener('click', () => act('runtime.start'));
   step.addEventListener('click', () => act('runtime.step', {ticks: Number(ticks.value)}));
+  reset.addEventListener('click', () => act('runtime.reset'));
+  ctx.client.addEventListener('runtime.fault', (e) => showFault(e.detail.fault));
   ctx.log.addEventListener('entry', (e) => {
     const entry = e.detail;
     const line = el('div', {class: entry.level === 'info' ? 'muted' : 'error', 'data-level': entry.level,
