@@ -115,8 +115,9 @@ TEST(Scheduler, RefusesToTickAStaleSchedule) {
   EXPECT_TRUE(sched.tick(1, 0.001));
 }
 
-/// The tutorial's pendulum and controller, plugged, with a gain of the wrong size (3 for a
-/// state of 4): compiles, and fails at its first computation.
+/// The tutorial's pendulum and controller, plugged and compiled, then given a gain of the
+/// wrong size (3 for a state of 4), which compile() would have refused: it fails at its first
+/// computation.
 struct MisconfiguredPendulum {
   MisconfiguredPendulum() {
     registerPlugin(factory, "tutorial", &sot_plugin_register_tutorial);
@@ -124,25 +125,53 @@ struct MisconfiguredPendulum {
     pool.create(factory, "FeedbackController", "K");
     pool.plug("IP.state", "K.state");
     pool.plug("K.force", "IP.force");
-    pool.signal("K.gain").setValue(Value(Vector::Zero(3)));
     sched.compile();
+    pool.signal("K.gain").setValue(Value(Vector::Zero(3)));
   }
   Factory factory;
   Pool pool;
   Scheduler sched{pool};
 };
 
+TEST(Scheduler, CompileRefusesAnInputOfTheWrongSizeNamingIt) {
+  MisconfiguredPendulum p;
+  try {
+    p.sched.compile();
+    ADD_FAILURE() << "a gain of the wrong size must be refused";
+  } catch (const Error& e) {
+    EXPECT_EQ(e.code(), ErrorCode::InvalidArgument);
+    EXPECT_STREQ(e.what(), "signal K.gain: has size 3, expected size 4 (the size of K.state)");
+  }
+  const std::vector<ValidationIssue> issues = p.sched.validate();
+  ASSERT_EQ(issues.size(), 1u);
+  EXPECT_EQ(issues[0].entity, "K");
+  EXPECT_EQ(issues[0].signal, "gain");
+}
+
 TEST(Scheduler, ComponentErrorLatchesAFaultNamingTheSignal) {
   MisconfiguredPendulum p;
   Pool& pool = p.pool;
   Scheduler& sched = p.sched;
+  const Vector state = pool.signal("IP.state").peek().asVector();
   EXPECT_FALSE(sched.tick(0, 0.001));
-  EXPECT_STREQ(sched.fault(), "signal K.force: gain has size 3 but state has size 4");
+  EXPECT_STREQ(sched.fault(), "signal K.gain: size 3, expected 4 (the size of state)");
+  const Fault& f = sched.lastFault();
+  EXPECT_EQ(f.code, ErrorCode::InvalidArgument);
+  EXPECT_STREQ(f.entity.data(), "K");
+  EXPECT_STREQ(f.signal.data(), "gain");
+  EXPECT_EQ(f.tick, 0);
+  EXPECT_TRUE(pool.entity("K").faulted()) << "latched on the entity too";
+  EXPECT_STREQ(pool.entity("K").describe().fault.signal.data(), "gain");
+  // The tick stopped before the pendulum's hook: it did not move.
+  EXPECT_EQ(pool.signal("IP.state").peek().asVector(), state);
   // Latched: a repaired graph still computes nothing until the fault is cleared.
   pool.signal("K.gain").setValue(Value(Vector::Zero(4)));
   EXPECT_FALSE(sched.tick(1, 0.001));
   EXPECT_TRUE(sched.faulted());
+  sched.compile();
+  EXPECT_TRUE(sched.faulted()) << "compile() keeps a latched fault";
   sched.clearFault();
+  EXPECT_FALSE(pool.entity("K").faulted());
   EXPECT_TRUE(sched.tick(1, 0.001)) << sched.fault();
 }
 
@@ -154,10 +183,11 @@ TEST(Scheduler, EvaluateComputesTheNextTickAheadWithoutLatching) {
     sched.evaluate(0);
     ADD_FAILURE() << "a gain of the wrong size must fail";
   } catch (const Error& e) {
-    EXPECT_STREQ(e.what(), "signal K.force: gain has size 3 but state has size 4");
+    EXPECT_STREQ(e.what(), "signal K.gain: size 3, expected 4 (the size of state)");
     EXPECT_EQ(e.code(), ErrorCode::InvalidArgument);
   }
   EXPECT_FALSE(sched.faulted()) << "evaluate latches nothing";
+  EXPECT_FALSE(pool.entity("K").faulted());
   pool.signal("K.gain").setValue(Value(Vector::Constant(4, 1.0)));
   {
     const ProvisionalScope ahead;

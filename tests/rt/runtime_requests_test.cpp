@@ -171,7 +171,7 @@ TEST(rt_runtime, ReplaceGraphWhileRunning) {
   EXPECT_TRUE(logHas(drainLog(rt), LogLevel::Info, "graph 'b' replaces 'a' at tick"));
 }
 
-TEST(rt_runtime, FaultLatchesTicksStopAndClearFaultRecovers) {
+TEST(rt_runtime, AFaultLatchesTheClockGoesOnAndClearFaultRecovers) {
   const tutorial::State initial = tilted(0.1);
   Runtime rt(makePendulumGraph(kPeriod, initial));
   rt.start();
@@ -179,26 +179,29 @@ TEST(rt_runtime, FaultLatchesTicksStopAndClearFaultRecovers) {
   rt.execute([](Graph& g) { g.pool.entity("K").signal("gain").setValue(Value(Vector::Ones(3))); });
   ASSERT_TRUE(waitUntil([&] { return rt.status().faulted; }));
   const RuntimeStatus faulted = rt.status();
-  EXPECT_STREQ(faultText(faulted.fault).c_str(), "signal K.force: gain has size 3 but state has size 4");
-  std::this_thread::sleep_for(30ms);
-  EXPECT_EQ(rt.status().tick, faulted.tick) << "ticks stop advancing";
-  EXPECT_EQ(rt.stats().ticks, static_cast<std::uint64_t>(faulted.tick));
+  EXPECT_STREQ(faultText(faulted.fault).c_str(),
+               "signal K.gain: size 3, expected 4 (the size of state)");
+  const tutorial::State held = rt.execute([](Graph& g) { return pendulumState(g); });
+  ASSERT_TRUE(waitUntil([&] { return rt.status().tick >= faulted.tick + 10; }))
+      << "the clock goes on";
+  EXPECT_GE(rt.stats().ticks, static_cast<std::uint64_t>(faulted.tick + 10));
+  EXPECT_EQ(rt.execute([](Graph& g) { return pendulumState(g); }), held) << "held meanwhile";
   const auto records = drainLog(rt);
   EXPECT_TRUE(logHas(records, LogLevel::Error,
-                     "ticks stop until clearFault(): signal K.force: gain has size 3"));
+                     "safe actions until clearFault() (the clock goes on): signal K.gain: size 3"));
   // Requests are still served: restore the gain, then clear.
   rt.execute([](Graph& g) {
     g.pool.entity("K").signal("gain").setValue(Value(Vector(pendulumGain().transpose())));
   });
   EXPECT_TRUE(rt.clearFault());
-  ASSERT_TRUE(waitUntil([&] { return rt.status().tick >= faulted.tick + 20; }));
+  const std::int64_t cleared = rt.status().tick;
+  ASSERT_TRUE(waitUntil([&] { return rt.status().tick >= cleared + 20; }));
   rt.stop();
   const RuntimeStatus s = rt.status();
   EXPECT_FALSE(s.faulted);
-  EXPECT_STREQ(faultText(s.fault).c_str(), "");
-  // The faulted tick integrated nothing and was computed again after the clear.
-  const tutorial::State got = rt.execute([](Graph& g) { return pendulumState(g); });
-  EXPECT_LT((got - directPendulum(initial, s.tick, kPeriod)).cwiseAbs().maxCoeff(), kTolerance);
+  EXPECT_TRUE(s.fault.empty());
+  EXPECT_EQ(s.faults, 1u);
+  EXPECT_NE(rt.execute([](Graph& g) { return pendulumState(g); }), held) << "it moves again";
   EXPECT_TRUE(logHas(drainLog(rt), LogLevel::Info, "fault cleared at tick"));
 }
 

@@ -314,7 +314,7 @@ TEST(rt_runtime_snapshot, BatchRunsPublishEveryTick) {
   EXPECT_EQ(watch->latestSequence(), 51u);
 }
 
-TEST(rt_runtime_snapshot, FailedTicksPublishNothing) {
+TEST(rt_runtime_snapshot, TicksDuringAFaultPublishTheHeldValues) {
   const tutorial::State initial = tilted(0.1);
   Runtime rt(makePendulumGraph(kPeriod, initial));
   const std::shared_ptr<const SignalWatch> watch = rt.watch({"IP.state", "K.force"});
@@ -322,10 +322,11 @@ TEST(rt_runtime_snapshot, FailedTicksPublishNothing) {
   rt.execute(
       [](Graph& g) { g.pool.entity("K").signal("gain").setValue(Value(Vector(Vector::Zero(3)))); });
   EXPECT_FALSE(rt.runBatch(5));
-  EXPECT_EQ(watch->latestTick(), 5);
+  EXPECT_EQ(watch->latestTick(), 10) << "the clock goes on";
   const SignalSnapshot s = watch->read();
-  EXPECT_EQ(s.tick, 5);
-  EXPECT_EQ(tutorial::State(s.values[0].asVector()), directPendulum(initial, 5, kPeriod));
+  EXPECT_EQ(s.tick, 10);
+  EXPECT_EQ(tutorial::State(s.values[0].asVector()), directPendulum(initial, 5, kPeriod))
+      << "the state held since the fault";
 }
 
 TEST(rt_runtime_snapshot, ReadersHammeringNeverBlockTheLoopNorSeeTornSnapshots) {

@@ -195,24 +195,29 @@ TEST(rt_runtime, BatchAppliesRequestsBetweenTicks) {
   EXPECT_TRUE(rt.runBatch(0));
 }
 
-TEST(rt_runtime, FaultStopsABatch) {
+TEST(rt_runtime, AFaultIsLatchedWhileTheBatchsClockGoesOn) {
   const tutorial::State initial = tilted(0.1);
   Runtime rt(makePendulumGraph(kPeriod, initial));
   ASSERT_TRUE(rt.runBatch(50));
+  const tutorial::State held = rt.execute([](Graph& g) { return pendulumState(g); });
   rt.execute([](Graph& g) { g.pool.entity("K").signal("gain").setValue(Value(Vector::Ones(3))); });
   int after = 0;
   EXPECT_FALSE(rt.runBatch(50, [&after](const Graph&, std::int64_t) { ++after; }));
-  EXPECT_EQ(after, 0);
-  EXPECT_EQ(rt.status().tick, 50);
+  EXPECT_EQ(after, 50) << "every tick is computed: safe actions";
+  EXPECT_EQ(rt.status().tick, 100);
+  EXPECT_EQ(rt.stats().ticks, 100u);
   EXPECT_TRUE(rt.status().faulted);
+  EXPECT_EQ(rt.status().fault.tick, 50);
+  EXPECT_STREQ(rt.status().fault.entity.data(), "K");
+  EXPECT_EQ(rt.execute([](Graph& g) { return pendulumState(g); }), held) << "nothing moved";
   EXPECT_FALSE(rt.runBatch(1)) << "latched";
-  // A change of topology without compile() faults too, naming the cause.
   rt.execute([](Graph& g) {
     g.pool.entity("K").signal("gain").setValue(Value(Vector(pendulumGain().transpose())));
   });
   ASSERT_TRUE(rt.clearFault());
   ASSERT_TRUE(rt.runBatch(50));
-  EXPECT_EQ(rt.status().tick, 100);
+  EXPECT_EQ(rt.status().tick, 151);
+  // The pendulum integrated 50 ticks before the fault and 50 after it: 100 in all.
   EXPECT_LT((rt.execute([](Graph& g) { return pendulumState(g); }) -
              directPendulum(initial, 100, kPeriod))
                 .cwiseAbs()

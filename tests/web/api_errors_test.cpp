@@ -33,7 +33,7 @@ TEST_F(ApiServer, EveryErrorCodeNamesWhatIsAtFault) {
   // A value the next tick would fail on is refused, and the graph keeps the old one.
   const Json gain = result("signal.get", {{"signal", "controller.gain"}})["value"];
   code("signal.set", {{"signal", "controller.gain"}, {"value", {1, 2}}}, kToken, -32602,
-       "controller.force: gain has size 2 but state has size 4");
+       "signal controller.gain: size 2, expected 4 (the size of state)");
   EXPECT_EQ(result("signal.get", {{"signal", "controller.gain"}})["value"], gain);
   code("signal.set", {{"signal", "controller.gain"}, {"value", "fast"}}, kToken, -32602,
        "controller.gain");

@@ -199,7 +199,23 @@ TEST_F(ApiServer, EveryWriteBeforeATickIsCheckedAndSeenByIt) {
 namespace sot::test {
 namespace {
 
-TEST_F(ApiServer, StartClearsAFaultOnceItsCauseIsGone) {
+/// The next runtime.fault notification `c` receives within 2 s, or null.
+Json nextFaultNotification(WsClient& c) {
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(2);
+  while (std::chrono::steady_clock::now() < deadline) {
+    const auto m = c.receive(std::chrono::milliseconds(100));
+    if (!m) continue;
+    const Json n = Json::parse(*m, nullptr, false);
+    if (n.value("method", "") == "runtime.fault") return n["params"];
+  }
+  return Json();
+}
+
+TEST_F(ApiServer, AFaultIsReportedEverywhereTheClockGoesOnAndStartClearsIt) {
+  WsClient watcher(port_, "/api");  // no subscription: it is told all the same
+  ASSERT_TRUE(watcher.connected());
+  EXPECT_TRUE(result("runtime.stats")["fault"].is_null());
+  EXPECT_TRUE(result("entity.describe", {{"name", "controller"}})["fault"].is_null());
   // A command is not rehearsed: a gain of the wrong size faults the next tick.
   result("command.call",
          {{"entity", "controller"}, {"command", "setGain"}, {"args", {{1.0, 2.0}}}});
@@ -208,10 +224,47 @@ TEST_F(ApiServer, StartClearsAFaultOnceItsCauseIsGone) {
   }
   const Json info = result("runtime.info");
   ASSERT_TRUE(info["faulted"].get<bool>());
-  EXPECT_NE(info["fault"].get<std::string>().find("controller.force"), std::string::npos);
+  EXPECT_EQ(info["fault"], "signal controller.gain: size 2, expected 4 (the size of state)");
   EXPECT_EQ(Json::parse(http(port_, "GET", "/health").body)["status"], "faulted");
+  const Json fault = result("runtime.stats")["fault"];
+  EXPECT_EQ(fault["code"], "invalid argument");
+  EXPECT_EQ(fault["entity"], "controller");
+  EXPECT_EQ(fault["signal"], "gain");
+  EXPECT_EQ(fault["message"], "size 2, expected 4 (the size of state)");
+  ASSERT_TRUE(fault["tick"].is_number_integer());
+  EXPECT_EQ(result("entity.describe", {{"name", "controller"}})["fault"], fault);
+  EXPECT_TRUE(result("entity.describe", {{"name", "robot"}})["fault"].is_null());
+  const Json told = nextFaultNotification(watcher);
+  EXPECT_EQ(told["fault"], fault);
+  // The clock goes on while the fault is latched.
+  const std::int64_t tick = result("runtime.info")["tick"];
+  std::this_thread::sleep_for(std::chrono::milliseconds(30));
+  EXPECT_GT(result("runtime.info")["tick"].get<std::int64_t>(), tick);
   result("command.call",
          {{"entity", "controller"}, {"command", "setGain"}, {"args", {{0.0, 0.0, 0.0, 0.0}}}});
+  result("runtime.start");
+  EXPECT_TRUE(nextFaultNotification(watcher)["fault"].is_null()) << "told of the clear too";
+  EXPECT_TRUE(result("runtime.stats")["fault"].is_null());
+  EXPECT_TRUE(result("entity.describe", {{"name", "controller"}})["fault"].is_null());
+  expectAlive();
+}
+
+TEST_F(ApiServer, ResetIsRefusedWhileRunningAndResetsTheEntitiesWhenPaused) {
+  const Json refused = call("runtime.reset");
+  EXPECT_EQ(errorCode(refused), -32009) << refused.dump();
+  EXPECT_NE(refused["error"].value("message", "").find("runtime.pause first"), std::string::npos);
+  // The cart-pole's posture in robots/cartpole/robot.json: its configured state.
+  const Json initial = Json::array({0.0, 0.1, 0.0, 0.0});
+  std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  result("runtime.pause");
+  EXPECT_NE(result("signal.get", {{"signal", "robot.state"}})["value"], initial) << "it moved";
+  const std::int64_t tick = result("runtime.info")["tick"];
+  EXPECT_EQ(result("runtime.reset")["tick"], tick) << "the tick counter goes on";
+  const Json after = result("signal.get", {{"signal", "robot.state"}});
+  EXPECT_EQ(after["value"], initial);
+  EXPECT_TRUE(after["tick"].is_null()) << "as after configuration";
+  result("runtime.step", {{"ticks", 1}});
+  EXPECT_EQ(result("signal.get", {{"signal", "robot.state"}})["tick"], tick);
   result("runtime.start");
   expectAlive();
 }

@@ -50,7 +50,7 @@ TEST_F(DeviceRuntimeTest, BatchTicksIntegrateAConstantControl) {
   EXPECT_EQ(rt.status().tick, 300);
 }
 
-TEST_F(DeviceRuntimeTest, ANonFiniteControlFaultsTheRuntimeUntilCleared) {
+TEST_F(DeviceRuntimeTest, ANonFiniteControlFaultsTheRuntimeWhoseClockGoesOnUntilCleared) {
   Runtime rt(load(kDescriptor));
   ASSERT_TRUE(rt.runBatch(5));
   const Vector before = rt.execute([](Graph& g) { return stateOf(g); });
@@ -62,18 +62,25 @@ TEST_F(DeviceRuntimeTest, ANonFiniteControlFaultsTheRuntimeUntilCleared) {
   EXPECT_FALSE(rt.runBatch(3));
   const RuntimeStatus s = rt.status();
   EXPECT_TRUE(s.faulted);
-  EXPECT_EQ(s.tick, 5);
+  EXPECT_EQ(s.tick, 8) << "the clock goes on";
+  EXPECT_EQ(s.fault.tick, 5);
+  EXPECT_STREQ(s.fault.entity.data(), "robot");
+  EXPECT_STREQ(s.fault.signal.data(), "control");
   EXPECT_STREQ(faultText(s.fault).c_str(),
-               "entity robot: signal robot.control: control[6] = inf is not finite; state kept, "
-               "no integration until the fault is cleared");
+               "signal robot.control: control[6] = inf is not finite; the robot holds its state "
+               "until the fault is cleared");
   EXPECT_EQ(rt.execute([](Graph& g) { return stateOf(g); }), before);
+  EXPECT_EQ(rt.execute([](Graph& g) { return g.pool.signal("robot.velocity").peek().asVector(); }),
+            Vector(Vector::Zero(8)));
+  EXPECT_TRUE(rt.execute([](Graph& g) { return g.pool.entity("robot").faulted(); }));
   rt.execute(
       [](Graph& g) { g.pool.signal("robot.control").setValue(Value(Vector(Vector::Zero(8)))); });
   EXPECT_FALSE(rt.runBatch(2)) << "latched: repaired, but not cleared";
   EXPECT_EQ(rt.execute([](Graph& g) { return stateOf(g); }), before);
   ASSERT_TRUE(rt.clearFault());
+  EXPECT_FALSE(rt.execute([](Graph& g) { return g.pool.entity("robot").faulted(); }));
   ASSERT_TRUE(rt.runBatch(2));
-  EXPECT_EQ(rt.status().tick, 7);
+  EXPECT_EQ(rt.status().tick, 12);
 }
 
 TEST_F(DeviceRuntimeTest, AnExportResumesWhereTheRobotIs) {

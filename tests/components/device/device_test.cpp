@@ -142,39 +142,63 @@ TEST_F(DeviceTest, AccelerationModeIntegratesTwice) {
   EXPECT_LT((state() - continuous - a * (dt * t / 2)).norm(), 1e-13);
 }
 
-TEST_F(DeviceTest, ANonFiniteControlLatchesAFaultAndKeepsTheState) {
+TEST_F(DeviceTest, ANonFiniteControlLatchesAFaultAndTheDeviceHolds) {
   device(params(3, false, Eigen::Vector3d(1, 2, 3)));
   auto& control = static_cast<Input<Vector>&>(pool_.signal("robot.control"));
   control.setConstant(Eigen::Vector3d(0.5, 0.5, 0.5));  // setValue refuses NaN: bypass it
   scheduler_.compile();
   ASSERT_TRUE(run(0, 2, 0.1)) << fault_;
-  const Vector before = state(), v = velocity();
+  const Vector before = state();
+  EXPECT_EQ(velocity(), Vector(Eigen::Vector3d::Constant(0.5)));
   control.setConstant(Eigen::Vector3d(0.5, std::nan(""), 0.5));
   EXPECT_FALSE(run(2, 3, 0.1));
   EXPECT_EQ(fault_,
-            "entity robot: signal robot.control: control[1] = nan is not finite; state kept, no "
-            "integration until the fault is cleared");
+            "signal robot.control: control[1] = nan is not finite; the robot holds its state "
+            "until the fault is cleared");
+  const Fault& f = scheduler_.lastFault();
+  EXPECT_STREQ(f.entity.data(), "robot");
+  EXPECT_STREQ(f.signal.data(), "control");
+  EXPECT_EQ(f.tick, 2);
+  // The safe action: q holds, v = 0, stamped with the tick.
   EXPECT_EQ(state(), before);
-  EXPECT_EQ(velocity(), v);
-  EXPECT_FALSE(run(2, 3, 0.1)) << "refused again while the control is not finite";
+  EXPECT_EQ(velocity(), Vector(Vector::Zero(3)));
+  EXPECT_EQ(pool_.signal("robot.velocity").time(), 2);
+  EXPECT_FALSE(run(3, 4, 0.1)) << "latched";
   EXPECT_EQ(state(), before);
+  EXPECT_EQ(pool_.signal("robot.state").time(), 3);
   control.setConstant(Eigen::Vector3d(0.5, 0.5, 0.5));
   scheduler_.clearFault();
-  ASSERT_TRUE(run(3, 4, 0.1)) << fault_;
+  ASSERT_TRUE(run(4, 5, 0.1)) << fault_;
   EXPECT_LT((state() - (before + Eigen::Vector3d::Constant(0.05))).norm(), 1e-15);
 }
 
-TEST_F(DeviceTest, WrongSizesFaultWithBothSizes) {
+TEST_F(DeviceTest, WrongSizesAreRefusedAtCompileAndFaultWhenSetAfter) {
   device(params(3, false));
   pool_.signal("robot.control").setValue(Value(Vector(Vector::Zero(2))));
-  scheduler_.compile();
-  EXPECT_FALSE(run(0, 1, 0.1));
-  EXPECT_EQ(fault_, "entity robot: control has size 2, expected 3 (nv)");
+  EXPECT_EQ(messageOf([&] { scheduler_.compile(); }),
+            "signal robot.control: has size 2, expected 3 (nv)");
   pool_.signal("robot.control").setValue(Value(Vector(Vector::Zero(3))));
+  scheduler_.compile();
   pool_.signal("robot.upperVl").setValue(Value(Vector(Vector::Zero(4))));
-  scheduler_.clearFault();
   EXPECT_FALSE(run(0, 1, 0.1));
-  EXPECT_EQ(fault_, "entity robot: upperVl has size 4, expected 3 (nv) or 0 (no limit)");
+  EXPECT_EQ(fault_, "signal robot.upperVl: size 4, expected 3 (nv) or 0 (no limit)");
+}
+
+TEST_F(DeviceTest, ResetGoesBackToTheConfiguredState) {
+  device(params(3, false, Eigen::Vector3d(1, 2, 3)));
+  pool_.signal("robot.control").setValue(Value(Vector(Eigen::Vector3d(1, 0, -1))));
+  scheduler_.compile();
+  ASSERT_TRUE(run(0, 10, 0.1)) << fault_;
+  EXPECT_NE(state(), Vector(Eigen::Vector3d(1, 2, 3)));
+  pool_.entity("robot").call("setControlInputType", {Value(std::string("acceleration"))});
+  pool_.entity("robot").reset();
+  EXPECT_EQ(state(), Vector(Eigen::Vector3d(1, 2, 3)));
+  EXPECT_EQ(velocity(), Vector(Vector::Zero(3)));
+  EXPECT_EQ(pool_.entity("robot").call("getControlInputType", {}).asString(), "velocity");
+  EXPECT_EQ(pool_.signal("robot.control").peek().asVector(), Vector(Eigen::Vector3d(1, 0, -1)))
+      << "inputs are the graph's";
+  ASSERT_TRUE(run(10, 11, 0.1)) << fault_;
+  EXPECT_LT((state() - Eigen::Vector3d(1.1, 2, 2.9)).norm(), 1e-15);
 }
 
 }  // namespace

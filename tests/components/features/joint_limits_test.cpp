@@ -76,7 +76,7 @@ TEST_F(JointLimitsTest, SizesAndLimitsAreChecked) {
   lower_(1) = 2.0;
   set(*f_, "lowerJl", Value(Vector(lower_)));
   message = errorMessage([&] { vec(*f_, "error"); });
-  EXPECT_NE(message.find("FeatureJointLimits f: coordinate 1 has lowerJl 2 above upperJl 1"),
+  EXPECT_NE(message.find("signal f.lowerJl: coordinate 1 has lowerJl 2 above upperJl 1"),
             std::string::npos)
       << message;
   Params p;

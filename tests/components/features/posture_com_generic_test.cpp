@@ -68,7 +68,7 @@ TEST_F(FeatureTest, PostureErrordotFollowsAMovingPostureAndSizesAreChecked) {
   EXPECT_NE(message.find("signal f.posture: expected size 5, got 4"), std::string::npos) << message;
   set(f, "posture", Value(Vector(Vector::Zero(5))));
   message = errorMessage([&] { vec(f, "error"); });
-  EXPECT_NE(message.find("param dofs has 4 characters, but signal f.state has size 5"),
+  EXPECT_NE(message.find("signal f.state: size 5, but param dofs has 4 characters"),
             std::string::npos)
       << message;
   message = errorMessage([&] { make("FeaturePosture", "g", postureParams(false, "10a1")); });

@@ -70,7 +70,7 @@ TEST(SelecOfVector, RefusesBadRangesAndShortInputs) {
             std::string::npos);
   s.call("selec", {Value(3), Value(8)});
   b.set(s, "sin", Value(Vector(Vector::Zero(5))));
-  EXPECT_EQ(errorOf([&] { b.read(s); }), "s.sin has 5 elements: the selection [3, 8) needs 8");
+  EXPECT_EQ(errorOf([&] { b.read(s); }), "signal s.sin: 5 elements: the selection [3, 8) needs 8");
 }
 
 TEST(SelecOfMatrix, BlocksColumnsAndComponents) {
@@ -91,7 +91,7 @@ TEST(SelecOfMatrix, BlocksColumnsAndComponents) {
   blk.call("selecCols", {Value(8), Value(9)});
   EXPECT_EQ(b.read(blk).asMatrix(), Matrix(m.block(1, 8, 3, 1)));
   blk.call("selecRows", {Value(0), Value(7)});
-  EXPECT_NE(errorOf([&] { b.read(blk); }).find("blk.sin has 6 rows"), std::string::npos);
+  EXPECT_NE(errorOf([&] { b.read(blk); }).find("signal blk.sin: 6 rows"), std::string::npos);
 
   Entity& col = b.create("Selec_column_of_matrix", "col");
   b.set(col, "sin", Value(m));
@@ -99,7 +99,7 @@ TEST(SelecOfMatrix, BlocksColumnsAndComponents) {
   col.call("selecRows", {Value(2), Value(5)});
   EXPECT_EQ(b.read(col).asVector(), Vector((Vector(3) << m(2, 4), m(3, 4), m(4, 4)).finished()));
   col.call("selecCols", {Value(9)});
-  EXPECT_NE(errorOf([&] { b.read(col); }).find("col.sin has 9 columns"), std::string::npos);
+  EXPECT_NE(errorOf([&] { b.read(col); }).find("signal col.sin: 9 columns"), std::string::npos);
 
   Entity& c = b.create("Component_of_vector", "c");
   b.set(c, "sin", Value(Vector(m.col(0))));
@@ -152,7 +152,8 @@ TEST(AddOfVector, WeightedSumsAndSignalNumber) {
             }).find("has size 2, expected 3"),
             std::string::npos);
   b.set(add, "sin1", Value(Vector(Vector::Zero(4))));
-  EXPECT_EQ(errorOf([&] { b.read(add); }), "add.sin1 has size 4, expected 5 (the size of sin0)");
+  EXPECT_EQ(errorOf([&] { b.read(add); }),
+            "signal add.sin1: size 4, expected 5 (the size of sin0)");
   EXPECT_EQ(add.currentParams().getInt("n"), 3);
 }
 
@@ -194,7 +195,8 @@ TEST(Products, MatrixChainsAgainstLoops) {
     }
   }
   b.set(mul, "sin2", Value(Matrix(a)));
-  EXPECT_EQ(errorOf([&] { b.read(mul); }), "mul.sin2 has 4 rows, expected 6 (the columns of sin1)");
+  EXPECT_EQ(errorOf([&] { b.read(mul); }),
+            "signal mul.sin2: 4 rows, expected 6 (the columns of sin1)");
 
   Entity& mv = b.create("Multiply_matrix_vector", "mv");
   const Vector v = randomVector(rng, 6);
@@ -208,7 +210,7 @@ TEST(Products, MatrixChainsAgainstLoops) {
   }
   b.set(mv, "sin2", Value(Vector(Vector::Zero(5))));
   EXPECT_EQ(errorOf([&] { b.read(mv); }),
-            "mv.sin2 has size 5, expected 6 (the number of columns of sin1)");
+            "signal mv.sin2: size 5, expected 6 (the number of columns of sin1)");
 }
 
 TEST(Products, ScalingDifferencesAndPoseComposition) {

@@ -120,17 +120,17 @@ TEST_F(IntegrationTest, ASizeChangeFaultsNamingTheSignal) {
   Scheduler scheduler(pool);
   scheduler.compile();
   EXPECT_FALSE(scheduler.tick(0, kPeriod));
-  EXPECT_EQ(std::string(scheduler.fault()),
-            "entity i: i.sin has size 2, expected 3 (the size of i.sout)");
+  EXPECT_EQ(std::string(scheduler.fault()), "signal i.sin: size 2, expected 3 (the size of sout)");
   pool.remove("i");
   scheduler.compile();
+  scheduler.clearFault();
   ASSERT_TRUE(scheduler.tick(1, kPeriod)) << scheduler.fault();
   d.signal("sin").setValue(Value(Vector(Vector::Ones(4))));
   scheduler.addSignal("d.sout");
   scheduler.compile();
   EXPECT_FALSE(scheduler.tick(2, kPeriod));
   EXPECT_EQ(std::string(scheduler.fault()),
-            "signal d.sout: d.sin has size 4, expected 2 (its size at the previous tick)");
+            "signal d.sin: size 4, expected 2 (its size at the previous tick)");
 }
 
 }  // namespace

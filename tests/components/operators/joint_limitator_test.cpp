@@ -97,15 +97,15 @@ TEST_F(JointLimitatorTest, WrongSizesAreRefusedNamingTheSignal) {
   EXPECT_EQ(errorOf([&] {
               control(jl, q, vec({-1, -1, -1, -1}), vec({1, 1, 1}), q);
             }),
-            "jl0.upperJl has size 3, expected 4 (the size of jl0.joint)");
+            "signal jl0.upperJl: size 3, expected 4 (the size of joint)");
   EXPECT_EQ(errorOf([&] {
               control(jl, q, vec({-1, -1}), vec({1, 1, 1, 1}), q);
             }),
-            "jl0.lowerJl has size 2, expected 4 (the size of jl0.joint)");
+            "signal jl0.lowerJl: size 2, expected 4 (the size of joint)");
   EXPECT_EQ(errorOf([&] {
               control(jl, q, vec({-1, -1, -1, -1}), vec({1, 1, 1, 1}), vec({0, 0, 0, 0, 0}));
             }),
-            "jl0.controlIN has size 5, expected at most 4 (the size of jl0.joint)");
+            "signal jl0.controlIN: size 5, expected at most 4 (the size of joint)");
 }
 
 }  // namespace

@@ -172,7 +172,8 @@ TEST(InverseOfMatrixHomo, RigidAndAffineInverses) {
   Homogeneous flat = Homogeneous::Identity();
   flat(2, 2) = 0.0;
   b.set(inv, "sin", Value(flat));
-  EXPECT_NE(errorOf([&] { b.read(inv); }).find("inv.sin is not invertible"), std::string::npos);
+  EXPECT_NE(errorOf([&] { b.read(inv); }).find("signal inv.sin: not invertible"),
+            std::string::npos);
   // A signal refuses such a constant; the op refuses it from any other source too.
   Homogeneous projective = Homogeneous::Identity();
   projective(3, 0) = 1.0;
@@ -196,7 +197,7 @@ TEST(PoseConversions, WrongSizesAreRefusedNamingTheSignal) {
   Entity& quat = b.create("QuaternionToMatrix", "quat");
   b.set(quat, "sin", Value(Vector(Vector::Zero(4))));
   EXPECT_EQ(errorOf([&] { b.read(quat); }),
-            "quat.sin: the quaternion (qw, qx, qy, qz) is zero, expected a unit quaternion");
+            "signal quat.sin: the quaternion (qw, qx, qy, qz) is zero, expected a unit quaternion");
   // ...and a plugged source when the operator runs: the scheduler's fault names it.
   Entity& sel = b.create("Selec_of_vector", "sel");
   sel.call("selec", {Value(0), Value(5)});
@@ -207,7 +208,7 @@ TEST(PoseConversions, WrongSizesAreRefusedNamingTheSignal) {
   scheduler.compile();
   EXPECT_FALSE(scheduler.tick(0, 0.001));
   EXPECT_EQ(std::string(scheduler.fault()),
-            "signal rpy.sout: rpy.sin has size 5, expected 6 (x, y, z, roll, pitch, yaw)");
+            "signal rpy.sin: size 5, expected 6 (x, y, z, roll, pitch, yaw)");
 }
 
 }  // namespace

@@ -214,13 +214,14 @@ TEST_F(TaskTest, FeaturesChangingSizeAreRestackedAndInconsistentOnesFault) {
   f1.set(Vector::Ones(4), Matrix::Ones(3, 4), Vector::Zero(4));
   EXPECT_FALSE(s.tick(2, 1e-3));
   EXPECT_STREQ(s.fault(),
-               "signal T.jacobian: feature f1: jacobian has 3 rows but error has size 4");
+               "signal T.jacobian_f1: feature f1: jacobian has 3 rows but error has size 4");
   f1.set(Vector::Ones(4), Matrix::Ones(4, 5), Vector::Zero(4));
   s.clearFault();
   EXPECT_FALSE(s.tick(3, 1e-3));
-  EXPECT_STREQ(s.fault(),
-               "signal T.jacobian: feature f2: jacobian has 4 columns, expected 5 as the features "
-               "before it");
+  EXPECT_STREQ(
+      s.fault(),
+      "signal T.jacobian_f2: feature f2: jacobian has 4 columns, expected 5 as the features "
+      "before it");
 }
 
 }  // namespace

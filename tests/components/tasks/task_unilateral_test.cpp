@@ -94,12 +94,13 @@ TEST_F(TaskUnilateralTest, InconsistentBoundsFaultNamingTheEntry) {
   bounds(Eigen::Vector2d(-1.0, 0.5), Eigen::Vector2d(1.0, 0.25));
   s.compile();
   EXPECT_FALSE(s.tick(0, 1e-3));
-  EXPECT_STREQ(s.fault(), "signal U.taskMin: positionInf[1] = 0.5 is above positionSup[1] = 0.25");
+  EXPECT_STREQ(s.fault(),
+               "signal U.positionInf: positionInf[1] = 0.5 is above positionSup[1] = 0.25");
   bounds(Vector::Zero(3), Vector());
   s.clearFault();
   EXPECT_FALSE(s.tick(1, 1e-3));
   EXPECT_STREQ(s.fault(),
-               "signal U.taskMin: positionInf has size 3 but the stacked error has size 2 (an "
+               "signal U.positionInf: size 3 but the stacked error has size 2 (an "
                "empty bound leaves that side free)");
 }
 
