@@ -5,7 +5,7 @@ target_link_libraries(rt_alloc_test PRIVATE Threads::Threads)
 
 # The runtime: loop, modes, requests, faults; the tick statistics.
 sot_add_test(rt_runtime_test SOURCES runtime_test.cpp runtime_realtime_test.cpp
-             runtime_requests_test.cpp tick_stats_test.cpp
+             runtime_requests_test.cpp runtime_lifecycle_test.cpp tick_stats_test.cpp
              LINK sot_tutorial_static Threads::Threads)
 # The runtime's tick path, counted like rt_alloc_test (its own executable: the counter replaces
 # malloc process-wide).
