@@ -83,7 +83,8 @@ class ApiServer : public ::testing::Test {
       std::this_thread::sleep_for(std::chrono::milliseconds(5));
     }
     EXPECT_GT(runtime_->status().tick, before) << "the loop stopped after " << after;
-    EXPECT_FALSE(runtime_->status().faulted) << after << ": " << faultText(runtime_->status().fault);
+    EXPECT_FALSE(runtime_->status().faulted)
+        << after << ": " << faultText(runtime_->status().fault);
   }
 
   Factory factory_;
