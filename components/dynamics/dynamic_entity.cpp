@@ -8,9 +8,6 @@
 
 namespace sot::dynamics {
 
-using robotics::requireFinite;
-using robotics::requireSize;
-
 struct Dynamic::OpPoint {
   OpPoint(Dynamic& owner, const std::string& name, const Frame& f)
       : frame(f),
@@ -67,7 +64,7 @@ Dynamic::Dynamic(const std::string& name)
                     [this](Vector& b, Time t) {
                       kinematics_(t);
                       const Vector& v = velocity_(t);
-                      requireSize(v, model_->nv, velocity_);
+                      if (!sizeFits(velocity_, v)) return;
                       b.resize(model_->nv);
                       engine_->inverseDynamics(v, zero_, b);
                     },
@@ -83,7 +80,7 @@ Dynamic::Dynamic(const std::string& name)
                [this](Vector& h, Time t) {
                  kinematics_(t);
                  const Vector& v = velocity_(t);
-                 requireSize(v, model_->nv, velocity_);
+                 if (!sizeFits(velocity_, v)) return;
                  h = engine_->centroidalMomentum(v);
                },
                {&kinematics_, &velocity_}),
@@ -168,6 +165,24 @@ void Dynamic::createOpPoint(const std::string& name, const std::string& frame) {
   opPoints_.emplace(name, std::make_unique<OpPoint>(*this, name, *f));
 }
 
+bool Dynamic::sizeFits(const Input<Vector>& in, const Vector& v) {
+  if (v.size() == model_->nv) return true;
+  reportFault(&in, ErrorCode::InvalidArgument, "size %lld, expected %d (nv)",
+              static_cast<long long>(v.size()), model_->nv);
+  return false;
+}
+
+void Dynamic::validate(ValidationContext& ctx) const {
+  if (!model_) return;
+  for (const Input<Vector>* in : {&position_, &velocity_, &acceleration_}) {
+    const Vector* v = ValidationContext::known(*in);
+    if (v != nullptr && v->size() != model_->nv) {
+      ctx.fail(*in, "has size " + std::to_string(v->size()) + ", expected " +
+                        std::to_string(model_->nv) + " (nv)");
+    }
+  }
+}
+
 std::unique_ptr<Engine> Dynamic::makeEngine(std::shared_ptr<const RobotModel> model,
                                             const std::string& /*urdf*/) {
   return makeNativeEngine(std::move(model));
@@ -175,21 +190,24 @@ std::unique_ptr<Engine> Dynamic::makeEngine(std::shared_ptr<const RobotModel> mo
 
 void Dynamic::kinematics(std::int64_t& stamp, Time t) {
   const Vector& q = position_(t);
-  requireSize(q, model_->nv, position_);
-  requireFinite(q, position_);
+  if (!sizeFits(position_, q)) return;
+  if (!q.allFinite()) {
+    reportFault(&position_, ErrorCode::InvalidArgument, "is not finite");
+    return;
+  }
   engine_->setPosition(q);
   ++stamp;
 }
 
 void Dynamic::zmp(Vector& p, Time t) {
   if (!model_->floatingBase) {
-    throw Error(ErrorCode::InvalidArgument, "zmp needs a floating base (param floating_base)");
+    reportFault(&zmp_, ErrorCode::InvalidArgument, "needs a floating base (param floating_base)");
+    return;
   }
   kinematics_(t);
   const Vector& v = velocity_(t);
   const Vector& a = acceleration_(t);
-  requireSize(v, model_->nv, velocity_);
-  requireSize(a, model_->nv, acceleration_);
+  if (!sizeFits(velocity_, v) || !sizeFits(acceleration_, a)) return;
   engine_->inverseDynamics(v, a, tau_);
   // The base's generalised force is the wrench the ground must supply: force and moment about
   // the base origin, in the base frame. The ZMP is where that wrench's moment has no horizontal

@@ -201,14 +201,21 @@ json toJson(const EntityInfo& info) {
                         {"returns", typeName(c.returns)},
                         {"read_only", c.readOnly}});
   }
-  json out = {{"name", info.name},
-              {"type", info.type},
-              {"doc", info.doc},
-              {"signals", signals},
-              {"commands", commands}};
+  json out = {{"name", info.name},  {"type", info.type},    {"doc", info.doc},
+              {"signals", signals}, {"commands", commands}, {"fault", toJson(info.fault)}};
   addMetadata(out, info.metadata);
   if (!info.warnings.empty()) out["warnings"] = info.warnings;
   return out;
+}
+
+json toJson(const Fault& fault) {
+  if (fault.empty()) return nullptr;
+  return {{"code", errorCodeName(fault.code)},
+          {"message", std::string(fault.message.data())},
+          {"entity", fault.entity[0] != '\0' ? json(fault.entity.data()) : json(nullptr)},
+          {"signal", fault.signal[0] != '\0' ? json(fault.signal.data()) : json(nullptr)},
+          {"tick", fault.tick == kNever ? json(nullptr) : json(fault.tick)},
+          {"text", faultText(fault)}};
 }
 
 json graphToJson(const Pool& pool) {

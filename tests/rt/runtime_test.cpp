@@ -62,7 +62,7 @@ TEST(rt_runtime, RefusesBadGraphsAndOptions) {
   EXPECT_EQ(s.tick, 0);
   EXPECT_EQ(s.period, kPeriod);
   EXPECT_FALSE(s.faulted);
-  EXPECT_STREQ(s.fault.data(), "");
+  EXPECT_STREQ(faultText(s.fault).c_str(), "");
   EXPECT_STREQ(runStateName(RunState::Paused), "paused");
 }
 
@@ -152,7 +152,7 @@ TEST(rt_runtime, ARequestThatChangesTheGraphRecompilesTheSchedule) {
   ASSERT_TRUE(rt.runBatch(10));
   // What a command that plugs does (Task.add, SOT.push): the schedule goes stale.
   rt.execute([](Graph& g) { g.pool.plug("K.force", "IP.force"); });
-  ASSERT_TRUE(rt.runBatch(10)) << rt.status().fault.data();
+  ASSERT_TRUE(rt.runBatch(10)) << faultText(rt.status().fault).c_str();
   EXPECT_FALSE(rt.status().faulted);
   EXPECT_EQ(rt.status().tick, 20);
 }
@@ -195,24 +195,29 @@ TEST(rt_runtime, BatchAppliesRequestsBetweenTicks) {
   EXPECT_TRUE(rt.runBatch(0));
 }
 
-TEST(rt_runtime, FaultStopsABatch) {
+TEST(rt_runtime, AFaultIsLatchedWhileTheBatchsClockGoesOn) {
   const tutorial::State initial = tilted(0.1);
   Runtime rt(makePendulumGraph(kPeriod, initial));
   ASSERT_TRUE(rt.runBatch(50));
+  const tutorial::State held = rt.execute([](Graph& g) { return pendulumState(g); });
   rt.execute([](Graph& g) { g.pool.entity("K").signal("gain").setValue(Value(Vector::Ones(3))); });
   int after = 0;
   EXPECT_FALSE(rt.runBatch(50, [&after](const Graph&, std::int64_t) { ++after; }));
-  EXPECT_EQ(after, 0);
-  EXPECT_EQ(rt.status().tick, 50);
+  EXPECT_EQ(after, 50) << "every tick is computed: safe actions";
+  EXPECT_EQ(rt.status().tick, 100);
+  EXPECT_EQ(rt.stats().ticks, 100u);
   EXPECT_TRUE(rt.status().faulted);
+  EXPECT_EQ(rt.status().fault.tick, 50);
+  EXPECT_STREQ(rt.status().fault.entity.data(), "K");
+  EXPECT_EQ(rt.execute([](Graph& g) { return pendulumState(g); }), held) << "nothing moved";
   EXPECT_FALSE(rt.runBatch(1)) << "latched";
-  // A change of topology without compile() faults too, naming the cause.
   rt.execute([](Graph& g) {
     g.pool.entity("K").signal("gain").setValue(Value(Vector(pendulumGain().transpose())));
   });
   ASSERT_TRUE(rt.clearFault());
   ASSERT_TRUE(rt.runBatch(50));
-  EXPECT_EQ(rt.status().tick, 100);
+  EXPECT_EQ(rt.status().tick, 151);
+  // The pendulum integrated 50 ticks before the fault and 50 after it: 100 in all.
   EXPECT_LT((rt.execute([](Graph& g) { return pendulumState(g); }) -
              directPendulum(initial, 100, kPeriod))
                 .cwiseAbs()
@@ -222,13 +227,13 @@ TEST(rt_runtime, FaultStopsABatch) {
   // that does not compile (a scheduled signal reading an unplugged input) faults at the next
   // tick.
   rt.execute([](Graph& g) { g.pool.create(tutorialFactory(), "FeedbackController", "K2"); });
-  EXPECT_TRUE(rt.runBatch(1)) << rt.status().fault.data();
+  EXPECT_TRUE(rt.runBatch(1)) << faultText(rt.status().fault).c_str();
   rt.execute([](Graph& g) {
     g.scheduler.addSignal(
         g.pool.create(tutorialFactory(), "FeedbackController", "K3").signal("force"));
   });
   EXPECT_FALSE(rt.runBatch(1));
-  EXPECT_STREQ(rt.status().fault.data(), "the graph changed since compile()");
+  EXPECT_STREQ(faultText(rt.status().fault).c_str(), "the graph changed since compile()");
   rt.execute([](Graph& g) {
     g.pool.remove("K3");
     g.scheduler.compile();

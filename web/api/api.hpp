@@ -72,8 +72,9 @@ class WatchPool {
 };
 
 /// A WebSocket client's notifications: snapshots of its subscriptions' signals turned into
-/// signal.update at each one's rate, and graph.changed after a change of the graph. Owned by
-/// the transport, one per connection.
+/// signal.update at each one's rate, graph.changed after a change of the graph, and
+/// runtime.fault whenever a fault is latched or cleared. Owned by the transport, one per
+/// connection.
 class Subscriptions {
  public:
   /// The key poll() gives graph.changed (subscriptions count from 1): the transport keeps the
@@ -93,13 +94,18 @@ class Subscriptions {
   bool empty() const;
 
   /// Appends the notifications due at `nowNs` (steady clock), each as (key, JSON text):
-  /// graph.changed (key kGraphChanged) when the graph's version moved since the last poll, then
-  /// one signal.update per subscription (key: its id) whose period has elapsed and whose
-  /// signals have a newer tick. Call it for every client, subscribed or not.
+  /// graph.changed (key kGraphChanged) when the graph's version moved since the last poll,
+  /// runtime.fault (key kFaultNotification) when the runtime's fault changed, then one
+  /// signal.update per subscription (key: its id) whose period has elapsed and whose signals
+  /// have a newer tick. Call it for every client, subscribed or not.
   void poll(std::int64_t nowNs, std::vector<std::pair<std::int64_t, std::string>>& out);
+  /// The key of the runtime.fault notification in poll's output (subscriptions count from 1,
+  /// graph.changed is 0): sent before the others.
+  static constexpr std::int64_t kFaultNotification = -1;
 
  private:
   struct Entry;
+  void pollFault(std::vector<std::pair<std::int64_t, std::string>>& out);
   Runtime& runtime_;
   const ApiOptions& options_;
   WatchPool& pool_;
@@ -108,6 +114,8 @@ class Subscriptions {
   mutable std::mutex mutex_;
   std::vector<std::unique_ptr<Entry>> entries_;
   std::int64_t next_ = 1;
+  std::uint64_t faultsSeen_ = 0;  ///< the runtime's fault count at the last notification
+  bool faultShown_ = false;       ///< the last notification told of a fault
 };
 
 /// What the transport knows of the caller of one message.

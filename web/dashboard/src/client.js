@@ -22,6 +22,8 @@ export class TransportError extends Error {
 
 const UPDATE = 'signal.update';
 const GRAPH_CHANGED = 'graph.changed';
+// Server notifications other than updates, emitted as events of the same name.
+const NOTIFICATIONS = new Set(['runtime.fault']);
 const kMaxInFlight = 12;
 const kMaxBatch = 256;
 
@@ -136,8 +138,10 @@ export class SotClient extends EventTarget {
 
   dispatch(m) {
     if (m.method === UPDATE) return this.update(m.params);
-    // Emitted as the event 'graph-changed' with {version}; other notifications are ignored.
+    // graph.changed is emitted as the event 'graph-changed' with {version}; the notifications of
+    // NOTIFICATIONS as events of their own name; other notifications are ignored.
     if (m.method === GRAPH_CHANGED) return this.emit('graph-changed', m.params || {});
+    if (NOTIFICATIONS.has(m.method) && m.id === undefined) return this.emit(m.method, m.params);
     if (m.method !== undefined && m.id === undefined) return undefined;
     // An error the server could not tie to a request (id null: too many calls waiting, a
     // malformed message) answers the oldest one waiting, which the server reads first.
