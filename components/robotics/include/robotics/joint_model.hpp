@@ -27,33 +27,20 @@ struct JointFixed {
   void difference(const double* /*q0*/, const double* /*q1*/, double* /*v*/) const {}
 };
 
-/// Turns about a unit axis of the joint frame; q is the angle (rad): one sincos and a 3 x 3
-/// product per calc.
-struct JointRevolute {
+/// What a joint of one coordinate along or about a unit axis shares: its subspace S (6 x 1,
+/// computed once), S v, and coordinates that add.
+struct OneAxisJoint {
   static constexpr int kNv = 1;
 
-  JointRevolute() : JointRevolute(Vector3::UnitZ()) {}
-  explicit JointRevolute(const Vector3& unitAxis) : axis(unitAxis) {
-    subspace_ << Vector3::Zero(), unitAxis;
-  }
-
-  void calc(const Pose& placement, const double* q, Pose& relative) const {
-    // Rodrigues with a unit axis: R = cos q I + sin q [a]x + (1 - cos q) a a^T.
-    const double c = std::cos(q[0]), s = std::sin(q[0]);
-    Matrix3 r = (1.0 - c) * (axis * axis.transpose()) + s * skew(axis);
-    r.diagonal().array() += c;
-    relative.translation() = placement.translation();
-    relative.linear().noalias() = placement.linear() * r;
+  OneAxisJoint(const Vector3& unitAxis, bool turns) : axis(unitAxis) {
+    if (turns) {
+      subspace_ << Vector3::Zero(), unitAxis;
+    } else {
+      subspace_ << unitAxis, Vector3::Zero();
+    }
   }
   const Subspace<1>& subspace() const { return subspace_; }
   Vector6 motion(const double* v) const { return subspace_ * v[0]; }
-  /// [linear velocity of `point`; angular velocity] in world axes, per unit of v.
-  Subspace<1> worldColumns(const Pose& body, const Vector3& point) const {
-    Subspace<1> c;
-    c.tail<3>().noalias() = body.linear() * axis;
-    c.head<3>() = c.tail<3>().cross(point - body.translation());
-    return c;
-  }
   void integrate(double* q, const double* v, double dt) const { q[0] += v[0] * dt; }
   void difference(const double* q0, const double* q1, double* v) const { v[0] = q1[0] - q0[0]; }
 
@@ -63,34 +50,44 @@ struct JointRevolute {
   Subspace<1> subspace_;
 };
 
-/// Slides along a unit axis of the joint frame; q is the displacement (m).
-struct JointPrismatic {
-  static constexpr int kNv = 1;
+/// Turns about a unit axis of the joint frame; q is the angle (rad): one sincos and a 3 x 3
+/// product per calc.
+struct JointRevolute : OneAxisJoint {
+  JointRevolute() : JointRevolute(Vector3::UnitZ()) {}
+  explicit JointRevolute(const Vector3& unitAxis) : OneAxisJoint(unitAxis, true) {}
 
-  JointPrismatic() : JointPrismatic(Vector3::UnitX()) {}
-  explicit JointPrismatic(const Vector3& unitAxis) : axis(unitAxis) {
-    subspace_ << unitAxis, Vector3::Zero();
+  void calc(const Pose& placement, const double* q, Pose& relative) const {
+    // Rodrigues with a unit axis: R = cos q I + sin q [a]x + (1 - cos q) a a^T.
+    const double c = std::cos(q[0]), s = std::sin(q[0]);
+    Matrix3 r = (1.0 - c) * (axis * axis.transpose()) + s * skew(axis);
+    r.diagonal().array() += c;
+    relative.translation() = placement.translation();
+    relative.linear().noalias() = placement.linear() * r;
   }
+  /// [linear velocity of `point`; angular velocity] in world axes, per unit of v.
+  Subspace<1> worldColumns(const Pose& body, const Vector3& point) const {
+    Subspace<1> c;
+    c.tail<3>().noalias() = body.linear() * axis;
+    c.head<3>() = c.tail<3>().cross(point - body.translation());
+    return c;
+  }
+};
+
+/// Slides along a unit axis of the joint frame; q is the displacement (m).
+struct JointPrismatic : OneAxisJoint {
+  JointPrismatic() : JointPrismatic(Vector3::UnitX()) {}
+  explicit JointPrismatic(const Vector3& unitAxis) : OneAxisJoint(unitAxis, false) {}
 
   void calc(const Pose& placement, const double* q, Pose& relative) const {
     relative.linear() = placement.linear();
     relative.translation() = placement.translation() + placement.linear() * (axis * q[0]);
   }
-  const Subspace<1>& subspace() const { return subspace_; }
-  Vector6 motion(const double* v) const { return subspace_ * v[0]; }
   Subspace<1> worldColumns(const Pose& body, const Vector3& /*point*/) const {
     Subspace<1> c;
     c.head<3>().noalias() = body.linear() * axis;
     c.tail<3>().setZero();
     return c;
   }
-  void integrate(double* q, const double* v, double dt) const { q[0] += v[0] * dt; }
-  void difference(const double* q0, const double* q1, double* v) const { v[0] = q1[0] - q0[0]; }
-
-  Vector3 axis;
-
- private:
-  Subspace<1> subspace_;
 };
 
 /// The floating base: q = (x, y, z, roll, pitch, yaw) in the world, v = the body twist
