@@ -107,7 +107,7 @@ void abaProject(const JointModel& joint, const Body& b, std::size_t i, DynamicsD
                 const Eigen::VectorXd& tau, Matrix6d& ia, Vector6d& pa) {
   constexpr int n = JointModel::kNv;
   if constexpr (n > 0) {
-    const robotics::Subspace<n> S = joint.subspace();
+    const auto& S = joint.subspace();
     const Eigen::Matrix<double, 6, n> Ui = data.articulated[i] * S;
     const Eigen::Matrix<double, n, n> dinv = (S.transpose() * Ui).inverse();
     const Eigen::Matrix<double, n, 1> ui = tau.segment<n>(b.idx) - S.transpose() * data.bias[i];
@@ -209,7 +209,7 @@ void centroidalMatrix(const RobotModel& model, DynamicsData& data, Eigen::Ref<Ei
     robotics::visitJoint(b.motion, [&](const auto& joint) {
       constexpr int n = nvOf<decltype(joint)>;
       if constexpr (n > 0) {
-        const robotics::Subspace<n> S = joint.subspace();
+        const auto& S = joint.subspace();
         for (int k = 0; k < n; ++k) {
           A.col(b.idx + k) = worldWrench(data.kin.bodyPose[i], data.composite[i] * S.col(k), c);
         }
@@ -243,7 +243,7 @@ void crba(const RobotModel& model, DynamicsData& data, Eigen::Ref<Eigen::MatrixX
     robotics::visitJoint(b.motion, [&](const auto& joint) {
       constexpr int n = nvOf<decltype(joint)>;
       if constexpr (n > 0) {
-        const robotics::Subspace<n> S = joint.subspace();
+        const auto& S = joint.subspace();
         for (int k = 0; k < n; ++k) {
           // F: the subtree's force for unit motion of this coordinate, carried up the chain.
           Vector6d F = data.composite[i] * S.col(k);
