@@ -2,7 +2,6 @@
 
 #include <functional>
 #include <limits>
-#include <robotics/checks.hpp>
 #include <sot/error.hpp>
 #include <sstream>
 

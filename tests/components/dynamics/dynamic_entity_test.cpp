@@ -41,14 +41,9 @@ TEST_F(DynamicTest, PublishedRobotsLoadWithWarningsInDescribeAndAreRefusedWhenSt
   Entity& e = pool.create(factory_, "Dynamic", "romeo");
   e.applyParams(p);
   const EntityInfo info = e.describe();
-  auto warned = [&](const std::string& text) {
-    for (const std::string& w : info.warnings) {
-      if (w.find(text) != std::string::npos) return true;
-    }
-    return false;
-  };
-  EXPECT_TRUE(warned("link \"RElbowYawLink\": inertia breaks the triangle inequality"));
-  EXPECT_TRUE(warned("have no mass and no inertia"));
+  EXPECT_TRUE(robots::anyContains(
+      info.warnings, "link \"RElbowYawLink\": inertia breaks the triangle inequality"));
+  EXPECT_TRUE(robots::anyContains(info.warnings, "have no mass and no inertia"));
   p.set("strict", true);
   Entity& s = pool.create(factory_, "Dynamic", "strict");
   try {

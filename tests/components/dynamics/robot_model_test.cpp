@@ -10,6 +10,8 @@
 #include <sot/error.hpp>
 #include <sstream>
 
+#include "test_models.hpp"
+
 namespace sot::dynamics {
 namespace {
 
@@ -240,14 +242,9 @@ TEST(RobotModel, ThePublishedModelsWithImpossibleInertiasLoadWithWarningsUnlessS
   if (!std::filesystem::exists(corpus)) GTEST_SKIP() << "no robots corpus beside the project";
   const std::string romeo = (corpus / "romeo_description/romeo.urdf").string();
   const RobotModel m = loadUrdfFile(romeo);
-  auto warned = [&](const std::string& text) {
-    for (const std::string& w : m.warnings) {
-      if (w.find(text) != std::string::npos) return true;
-    }
-    return false;
-  };
-  EXPECT_TRUE(warned("link \"RElbowYawLink\": inertia breaks the triangle inequality"));
-  EXPECT_TRUE(warned("link \"RShoulderYawLink\""));
+  EXPECT_TRUE(robots::anyContains(
+      m.warnings, "link \"RElbowYawLink\": inertia breaks the triangle inequality"));
+  EXPECT_TRUE(robots::anyContains(m.warnings, "link \"RShoulderYawLink\""));
   try {
     loadUrdfFile(romeo, strictOptions());
     FAIL() << "accepted under strict";

@@ -65,10 +65,7 @@ class SimbodyTwin : public ::testing::TestWithParam<TestRobot> {
       // those inertias made physical; the comparison runs on the independent physical copy.
       const RobotModel published = robots::loadTestRobot(robot);
       for (const auto& link : copy.links) {
-        const bool warned =
-            std::any_of(published.warnings.begin(), published.warnings.end(),
-                        [&](const std::string& w) { return w.find("\"" + link + "\"") == 5; });
-        EXPECT_TRUE(warned) << link;
+        EXPECT_TRUE(robots::anyContains(published.warnings, "link \"" + link + "\": ")) << link;
       }
       EXPECT_NO_THROW(makeSimbodyEngine(std::make_shared<const RobotModel>(published), robot.path));
       robot.path = copy_ = copy.path;

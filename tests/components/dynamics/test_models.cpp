@@ -49,6 +49,11 @@ RobotModel loadTestRobot(const TestRobot& robot) {
   return loadUrdfFile(robot.path, o);
 }
 
+bool anyContains(const std::vector<std::string>& lines, const std::string& text) {
+  return std::any_of(lines.begin(), lines.end(),
+                     [&](const std::string& l) { return l.find(text) != std::string::npos; });
+}
+
 Eigen::VectorXd randomConfiguration(const RobotModel& m, unsigned& seed) {
   std::mt19937 rng(seed++);
   std::uniform_real_distribution<double> u(0.0, 1.0);

@@ -26,6 +26,8 @@ std::string robotLabel(const TestRobot& robot);
 /// The model, with the options its published URDF needs (the corpus breaks the triangle
 /// inequality in places and has massless moving links).
 RobotModel loadTestRobot(const TestRobot& robot);
+/// Whether one of `lines` (a model's or an entity's warnings) contains `text`.
+bool anyContains(const std::vector<std::string>& lines, const std::string& text);
 
 /// Joint angles inside the limits, a base anywhere, away from the roll-pitch-yaw singularity.
 Eigen::VectorXd randomConfiguration(const RobotModel& m, unsigned& seed);

@@ -2,10 +2,10 @@
 
 #include <Eigen/Core>
 #include <cmath>
-#include <sot/signal.hpp>
 #include <string>
 
-// Preconditions checked where data enters (a signal read, a parameter): sizes and finite values.
+// Preconditions checked where data enters at configuration or on user input (a parameter, a
+// command argument): sizes and finite values. In a tick, entities report faults instead.
 // The checks are inline and cheap; the messages are built out of line, only on failure.
 
 namespace sot::robotics {
@@ -29,12 +29,6 @@ void requireShape(const Eigen::DenseBase<Derived>& m, Eigen::Index rows, Eigen::
   if (m.rows() != rows || m.cols() != cols) throwShape(what, m.rows(), m.cols(), rows, cols);
 }
 
-/// The same, naming a signal ("ENTITY.SIGNAL has size ..."): the name is built only on failure.
-template <class Derived>
-void requireSize(const Eigen::DenseBase<Derived>& v, Eigen::Index n, const SignalBase& s) {
-  if (v.size() != n) throwSize(s.fullName(), v.size(), n);
-}
-
 /// One vectorised sum: finite entries give a finite sum (NaN and +-inf do not).
 template <class Derived>
 void requireFinite(const Eigen::DenseBase<Derived>& v, const char* what) {
@@ -43,11 +37,6 @@ void requireFinite(const Eigen::DenseBase<Derived>& v, const char* what) {
     if (!std::isfinite(v.derived().data()[i])) throwNotFinite(what, i);
   }
   throwNotFinite(what, 0);
-}
-
-template <class Derived>
-void requireFinite(const Eigen::DenseBase<Derived>& v, const SignalBase& s) {
-  if (!std::isfinite(v.sum())) requireFinite(v, s.fullName().c_str());
 }
 
 }  // namespace sot::robotics
